@@ -43,8 +43,21 @@ inline const SettingsOption<QString> lastDirectory{"files/lastDirectory", {}};
 /// Main window geometry and dock/toolbar layout (QMainWindow::saveGeometry/saveState).
 inline const SettingsOption<QByteArray> windowGeometry{"mainWindow/geometry", {}};
 inline const SettingsOption<QByteArray> windowState{"mainWindow/state", {}};
-/// How many recent files the File menu lists.
+/// How many recent files the File menu lists (user setting, 0..30; see recentFilesLength).
 inline constexpr int kMaxRecentFiles = 8;
+/// Length of the recent-files list shown in the File menu (0 hides it).
+inline const SettingsOption<int> recentFilesLength{"files/recentLength", kMaxRecentFiles};
+/// Display unit system of a new window: "imperial" or "metric" (case files stay SI).
+inline const SettingsOption<QString> unitSystem{"display/unitSystem", QStringLiteral("imperial")};
+/// Interface language as a BCP 47 name ("de", "es", "en"); empty follows the system locale.
+inline const SettingsOption<QString> language{"display/language", {}};
+/// Report paper size: "A4" or "Letter".
+inline const SettingsOption<QString> paperSize{"report/paperSize", QStringLiteral("A4")};
+/// Default Monte Carlo sample count and seed for cases that do not set them.
+inline const SettingsOption<int> monteCarloSamples{"analysis/monteCarloSamples", 10000};
+inline const SettingsOption<qulonglong> monteCarloSeed{"analysis/monteCarloSeed", 1};
+/// Autosave interval of unsaved work in seconds (0 switches autosave off).
+inline const SettingsOption<int> autosaveIntervalSeconds{"files/autosaveIntervalSeconds", 60};
 } // namespace settings
 
 } // namespace trajecta::ui
