@@ -10,6 +10,7 @@
 #   casefile/    reading and writing `.trajecta.json` files into the typed cases
 #   analysis/    the analysis of a whole case (pedestrian and EDR) and its diagnostics
 #   output/      the `run` document (JSON) and the map CSV, written from the typed results
+#   exercise/    training exercises: the exercise block, the student's copy, grading
 set(TRAJECTA_CORE_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 function(trajecta_core_library name)
@@ -27,9 +28,10 @@ add_subdirectory(edr)
 add_subdirectory(casefile)
 add_subdirectory(output)
 add_subdirectory(analysis)
+add_subdirectory(exercise)
 
 # Everything the command line and the GUI need, as one target.
 add_library(trajecta_core INTERFACE)
 target_link_libraries(trajecta_core INTERFACE
-  trajecta_units trajecta_diagnostics trajecta_stats trajecta_pedestrian trajecta_edr trajecta_casefile trajecta_analysis trajecta_output)
+  trajecta_units trajecta_diagnostics trajecta_stats trajecta_pedestrian trajecta_edr trajecta_casefile trajecta_analysis trajecta_output trajecta_exercise)
 add_library(Trajecta::Core ALIAS trajecta_core)

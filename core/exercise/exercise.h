@@ -1,0 +1,183 @@
+#pragma once
+
+// Training exercises (docs/exercises.md): a case file with an `exercise` block that holds a
+// brief, the inputs the student must not see and tasks, each asking for one quantity of the
+// case's analysis. The expected answer is never typed: grading analyses the case as the
+// student must, with the hidden inputs left to the case's fit or solve, and reads the asked
+// quantity from that analysis. A measured truth, when given, is what the crash test measured,
+// so that the student sees both the model's answer and how far it lies from the truth.
+
+#include "analysis/caseanalysis.h"
+#include "casefile/casefile.h"
+#include "casefile/jsonreader.h"
+#include "units/quantity.h"
+#include "units/units.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace trajecta::core {
+
+/// Topics of the gallery (`exercise.topic`), in the order docs/exercises.md lists them.
+const std::vector<std::string>& exerciseTopics();
+/// Levels (`exercise.level`): "introductory", "intermediate", "advanced".
+const std::vector<std::string>& exerciseLevels();
+
+/// What a task asks for: one quantity of the case's analysis.
+struct ExerciseAsk {
+    enum class Kind {
+        Input,       ///< {"input": "vc0"}: the value the analysis used (the fit's or solve's)
+        Output,      ///< {"output": "sp"}: a forward output at those inputs
+        TypeOne,     ///< {"type_one": "wood_mean"}: a Type I speed at the throw distance
+        Skid,        ///< {"skid": "speed"}: the speed at the start of the skid
+        Uncertainty, ///< {"uncertainty": "p95"}: a percentile of the pedestrian Monte Carlo
+        Edr,         ///< {"edr": "closing_speed", "recorder": "EDR C"[, "percentile": "p95"]}
+    };
+    Kind kind = Kind::Input;
+    /// Input or output name, Type I key, "speed", "p05"/"p50"/"p95", or the EDR result
+    /// ("dv_cg_x", "dv_cg_y", "dv_cg", "pdof", "closing_speed", "pulse_end").
+    std::string name;
+    std::string recorder;   ///< Edr: the recorder's name
+    std::string percentile; ///< Edr: "" for the best estimate, else "p05", "p50" or "p95"
+    Dimension dimension = Dimension::None;
+    SpeedStyle style = SpeedStyle::Kinematic;
+
+    /// Short text for show ("input vc0", "edr closing_speed of EDR C, p95").
+    std::string describe() const;
+};
+
+/// How far an answer may lie from the expected one.
+struct ExerciseTolerance {
+    bool relative = false;
+    double value = 0.0; ///< SI (absolute) or a fraction of |expected| (relative)
+    Quantity absolute;  ///< as written, when absolute
+
+    /// The tolerance in SI for an expected value.
+    double at(double expectedSI) const;
+};
+
+/// A measured truth and where it comes from.
+struct ExerciseTruth {
+    Quantity value;
+    std::string source;
+};
+
+struct ExerciseTask {
+    std::string id;
+    std::string question;
+    ExerciseAsk ask;
+    std::string unit; ///< the unit answers are shown in; "" for the case's display unit
+    ExerciseTolerance tolerance;
+    std::vector<std::string> hints;
+    std::string explanation;            ///< shown after the answer (not in a student's copy)
+    std::optional<ExerciseTruth> truth; ///< not in a student's copy
+};
+
+/// The `exercise` block.
+struct ExerciseSpec {
+    std::string title; ///< the case's title
+    std::string brief, topic, level;
+    std::vector<std::string> hidden; ///< pedestrian input names
+    std::vector<ExerciseTask> tasks;
+    /// A student's copy (`strip`): no hidden values, no truths, no explanations.
+    bool stripped = false;
+    /// The block as written, for writing it back with the trainer's wording.
+    nlohmann::ordered_json block;
+
+    const ExerciseTask* task(std::string_view id) const;
+    bool isHidden(std::string_view input) const;
+};
+
+/// An exercise file: the case and its exercise block.
+struct Exercise {
+    Case c;
+    ExerciseSpec spec;
+};
+
+/// True when the JSON text has a top-level `exercise` key (cheap enough to call before
+/// choosing between readCase and readExercise; false for text that is not JSON).
+bool hasExerciseBlock(const std::string& text);
+
+/// Reads an exercise file. Throws CaseFileError listing every problem, the case's and the
+/// exercise block's, with JSON locations ("/exercise/tasks/0/tolerance").
+Exercise readExercise(const std::string& text, const std::string& fileName,
+                      const std::filesystem::path& baseDir = {});
+Exercise readExerciseFile(const std::filesystem::path& path);
+
+/// The file text: the case as writeCase writes it, then the `exercise` block as written.
+std::string writeExercise(const Exercise& e);
+/// Writes atomically (temporary file, then rename).
+void writeExerciseFile(const Exercise& e, const std::filesystem::path& path);
+
+/// The student's copy: the hidden inputs removed from the case, the truths and explanations
+/// removed from the tasks, pulse tables from files written inline (the copy is one file that
+/// can be handed out), and `stripped` set.
+Exercise stripExercise(const Exercise& e);
+
+/// The case as the student works it: the hidden inputs removed, so that the fit or the
+/// solve finds them. Grading analyses this case.
+Case studentCase(const Exercise& e);
+
+/// An exercise that cannot be graded, or an answer that cannot be read. `field` names what
+/// is wrong: the answer ("speed"), or the JSON location in the file ("/exercise/stripped").
+class ExerciseError : public std::runtime_error {
+public:
+    ExerciseError(std::string field, const std::string& message, bool badInput = true)
+        : std::runtime_error(message), m_field(std::move(field)), m_badInput(badInput)
+    {
+    }
+    const std::string& field() const { return m_field; }
+    /// True for bad input (exit 2); false when the analysis cannot give an answer (exit 3).
+    bool badInput() const { return m_badInput; }
+
+private:
+    std::string m_field;
+    bool m_badInput;
+};
+
+/// Reads the answer to `task` ("34 mph", "0.7"); throws ExerciseError naming the task when
+/// it is not a quantity of the asked dimension.
+double parseExerciseAnswer(const ExerciseTask& task, std::string_view text);
+
+/// The grade of one task.
+struct ExerciseTaskGrade {
+    const ExerciseTask* task = nullptr;
+    std::optional<double> answer; ///< SI; absent: not answered
+    double expected = 0.0;        ///< SI, from the analysis
+    double tolerance = 0.0;       ///< SI, at the expected value
+    std::optional<double> error;  ///< answer - expected, SI
+    bool correct = false;
+};
+
+struct ExerciseGrade {
+    std::vector<ExerciseTaskGrade> tasks; ///< in the order of the exercise's tasks
+    std::size_t correct = 0;
+};
+
+/// The expected answer of every task, in task order, from the analysis of studentCase().
+/// Throws ExerciseError for a student's copy (it has no hidden values: it needs the
+/// trainer's copy) and when the analysis cannot give a task's quantity (badInput false).
+std::vector<double> expectedAnswers(const Exercise& e, const AnalysisOptions& options = {});
+/// The same from an analysis of studentCase(e) made by the caller (the GUI's).
+std::vector<double> expectedAnswers(const Exercise& e, const CaseAnalysis& analysis);
+
+/// Grades `answers` (task id -> SI value); a task without an answer is incorrect. Throws
+/// ExerciseError for an unknown task id and as expectedAnswers.
+ExerciseGrade gradeExercise(const Exercise& e, const std::map<std::string, double>& answers,
+                            const AnalysisOptions& options = {});
+ExerciseGrade gradeExercise(const Exercise& e, const std::map<std::string, double>& answers,
+                            const std::vector<double>& expected);
+
+/// The unit a task's answers are shown in: its `unit`, else the display unit of the asked
+/// dimension in `units`.
+std::string exerciseTaskUnit(const ExerciseTask& task, UnitSystem units);
+
+} // namespace trajecta::core
