@@ -633,8 +633,12 @@ double parseExerciseAnswer(const ExerciseTask& task, std::string_view text)
                 ? "a plain number such as 0.7"
                 : dimensionName(task.ask.dimension) + " such as \"" + formatNumber(12.5) + " " +
                       displayUnit(task.ask.dimension, UnitSystem::Imperial, task.ask.style) + "\"";
-        throw ExerciseError(task.id, "answer '" + task.id + "': '" + std::string(text) +
-                                         "': " + err.what() + "; expected " + example);
+        // Dimension errors already say what was expected; the others get an example.
+        std::string message = err.what();
+        if (message.find("expected") == std::string::npos)
+            message += "; expected " + example;
+        throw ExerciseError(task.id,
+                            "answer '" + task.id + "': '" + std::string(text) + "': " + message);
     }
 }
 

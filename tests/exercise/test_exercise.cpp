@@ -1,0 +1,430 @@
+// Training exercises (docs/exercises.md): the bundled gallery grades its own expected answers
+// as correct and answers 50 % off as incorrect; neither `show` nor a student's copy holds a
+// hidden value or a truth in any unit it could be printed in; bad answers and student's
+// copies are refused with exit 2; the exercise block's problems are named by JSON location.
+#include "clirunner.h"
+
+#include "exercise/exercise.h"
+#include "exercise/exercisejson.h"
+#include "units/units.h"
+
+#include <QDir>
+#include <QFile>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+#include <set>
+
+namespace core = trajecta::core;
+using trajecta::testing::runCli;
+
+namespace {
+
+const QString kGallery = QStringLiteral(TRAJECTA_SOURCE_DIR "/resources/exercises");
+
+QStringList galleryFiles()
+{
+    QStringList files;
+    for (const QString& name :
+         QDir(kGallery).entryList({QStringLiteral("*.trajecta.json")}, QDir::Files, QDir::Name))
+        files << kGallery + '/' + name;
+    return files;
+}
+
+core::Exercise readGallery(const QString& path)
+{
+    return core::readExerciseFile(path.toStdString());
+}
+
+/// Every way a value could be printed: in each unit of its dimension (every symbol the
+/// parser knows), the shortest exact number and 1 to 3 decimals (whole numbers also bare),
+/// standing alone and followed by its unit, as text ("12.1 m/s") or as a {value, unit} pair
+/// ("12.07, \"unit\": \"m/s\""). A plain number (a drag factor) has no unit to follow
+/// it, so it is searched alone with at least two decimals, which a coincidence rarely has.
+QList<QRegularExpression> printedForms(double si, core::Dimension d)
+{
+    std::vector<std::pair<double, std::string>> values;
+    if (d == core::Dimension::None)
+        values.emplace_back(si, "");
+    for (const core::UnitInfo& u : core::knownUnits())
+        if (u.dimension == d && u.toSI > 0.0 && !u.symbol.empty())
+            values.emplace_back(si / u.toSI, u.symbol);
+    QList<QRegularExpression> forms;
+    for (const auto& [v, unit] : values) {
+        const double a = std::abs(v);
+        QStringList texts{QString::fromStdString(core::formatNumber(a))};
+        for (int decimals = unit.empty() ? 2 : 1; decimals <= 3; ++decimals)
+            texts << QString::number(a, 'f', decimals);
+        if (!unit.empty() && std::abs(a - std::round(a)) < 1e-9)
+            texts << QString::number(std::llround(a));
+        texts.removeDuplicates();
+        const QString after =
+            unit.empty() ? QString()
+                         : QStringLiteral("(\\s*|,\\s*\"unit\"\\s*:\\s*\")") +
+                               QRegularExpression::escape(QString::fromStdString(unit)) +
+                               QStringLiteral("(?![A-Za-z/^*])");
+        for (const QString& t : texts)
+            forms << QRegularExpression(QStringLiteral("(?<![0-9.])") +
+                                        QRegularExpression::escape(t) +
+                                        QStringLiteral("(?![0-9]|\\.[0-9])") + after);
+    }
+    return forms;
+}
+
+/// The first form of (si, d) found in `bytes`, or "".
+QString foundForm(const QByteArray& bytes, double si, core::Dimension d)
+{
+    const QString text = QString::fromUtf8(bytes);
+    for (const QRegularExpression& re : printedForms(si, d))
+        if (const auto m = re.match(text); m.hasMatch())
+            return m.captured(0);
+    return {};
+}
+
+/// The secrets of an exercise: its hidden input values and its truths.
+struct Secret {
+    std::string what;
+    double si;
+    core::Dimension dimension;
+};
+
+std::vector<Secret> secretsOf(const core::Exercise& e)
+{
+    std::vector<Secret> s;
+    for (const auto& name : e.spec.hidden)
+        s.push_back({"hidden " + name, e.c.pedestrian->inputs.at(name).si(),
+                     core::findPedestrianInput(name)->dimension});
+    for (const auto& t : e.spec.tasks)
+        if (t.truth)
+            s.push_back({"truth of " + t.id, t.truth->value.si, t.ask.dimension});
+    return s;
+}
+
+QString answerArg(const core::ExerciseTask& t, double si)
+{
+    const std::string unit = core::exerciseTaskUnit(t, core::UnitSystem::SI);
+    return QString::fromStdString(t.id + "=" + core::formatNumber(core::fromSI(si, unit)) +
+                                  (unit.empty() ? "" : " " + unit));
+}
+
+core::Exercise readText(const std::string& text)
+{
+    return core::readExercise(text, "test.trajecta.json",
+                              TRAJECTA_SOURCE_DIR "/resources/exercises");
+}
+
+QByteArray readAll(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+} // namespace
+
+class TestExercise : public QObject {
+    Q_OBJECT
+
+private slots:
+    void galleryCoversEveryTopic();
+    void galleryGradesItsOwnAnswers_data();
+    void galleryGradesItsOwnAnswers();
+    void studentCopyReachesTheSameAnswers_data();
+    void studentCopyReachesTheSameAnswers();
+    void showAndStripHideTheSecrets_data();
+    void showAndStripHideTheSecrets();
+    void cliGrades();
+    void cliRefusesBadAnswers();
+    void cliRefusesStudentCopy();
+    void readerNamesProblems();
+};
+
+void TestExercise::galleryCoversEveryTopic()
+{
+    const QStringList files = galleryFiles();
+    QVERIFY2(files.size() >= 10, qPrintable(QString::number(files.size())));
+    std::set<std::string> topics;
+    for (const QString& f : files) {
+        const core::Exercise e = readGallery(f);
+        topics.insert(e.spec.topic);
+        // Each brief says where its data come from.
+        const QString brief = QString::fromStdString(e.spec.brief);
+        QVERIFY2(brief.contains("ARC-CSI") || brief.contains("IPTM"), qPrintable(f));
+        QVERIFY(!e.spec.stripped);
+    }
+    for (const auto& t : core::exerciseTopics())
+        QVERIFY2(topics.count(t), t.c_str());
+}
+
+void TestExercise::galleryGradesItsOwnAnswers_data()
+{
+    QTest::addColumn<QString>("path");
+    for (const QString& f : galleryFiles())
+        QTest::newRow(qPrintable(QFileInfo(f).fileName())) << f;
+}
+
+void TestExercise::galleryGradesItsOwnAnswers()
+{
+    QFETCH(QString, path);
+    const core::Exercise e = readGallery(path);
+    const std::vector<double> expected = core::expectedAnswers(e);
+    QCOMPARE(expected.size(), e.spec.tasks.size());
+    std::map<std::string, double> exact, low, high;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        exact[e.spec.tasks[i].id] = expected[i];
+        low[e.spec.tasks[i].id] = 0.5 * expected[i];
+        high[e.spec.tasks[i].id] = 1.5 * expected[i];
+    }
+    const core::ExerciseGrade right = core::gradeExercise(e, exact, expected);
+    QCOMPARE(right.correct, e.spec.tasks.size());
+    for (const auto& off : {low, high}) {
+        const core::ExerciseGrade wrong = core::gradeExercise(e, off, expected);
+        QCOMPARE(wrong.correct, std::size_t{0});
+        for (const auto& tg : wrong.tasks)
+            QVERIFY(tg.error && std::abs(*tg.error) > tg.tolerance);
+    }
+    // Unanswered is incorrect.
+    const core::ExerciseGrade none = core::gradeExercise(e, {}, expected);
+    QCOMPARE(none.correct, std::size_t{0});
+    for (const auto& tg : none.tasks)
+        QVERIFY(!tg.answer && !tg.error);
+
+    // Through the command line, with the answers in the task's own unit and in SI.
+    QStringList args{"exercise", "grade", path};
+    for (std::size_t i = 0; i < expected.size(); ++i)
+        args << "--answer" << answerArg(e.spec.tasks[i], expected[i]);
+    const auto run = runCli(args);
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const auto doc = nlohmann::json::parse(run.out.toStdString());
+    QCOMPARE(doc["tasks"].size(), e.spec.tasks.size());
+    for (const auto& t : doc["tasks"]) {
+        QVERIFY2(t["correct"].get<bool>(), t.dump().c_str());
+        for (const char* key : {"id", "answer", "expected", "truth", "error", "tolerance"})
+            QVERIFY2(t.contains(key), key);
+        QVERIFY(t["expected"].contains("value") && t["expected"].contains("unit"));
+    }
+}
+
+void TestExercise::studentCopyReachesTheSameAnswers_data()
+{
+    galleryGradesItsOwnAnswers_data();
+}
+
+void TestExercise::studentCopyReachesTheSameAnswers()
+{
+    // What the student's copy holds is enough to reach the expected answers: with the
+    // stripped mark taken off, its own analysis gives the trainer's answers.
+    QFETCH(QString, path);
+    const core::Exercise e = readGallery(path);
+    const core::Exercise s = core::stripExercise(e);
+    core::Exercise back = readText(core::writeExercise(s));
+    QVERIFY(back.spec.stripped);
+    for (const auto& name : e.spec.hidden)
+        QVERIFY(!back.c.pedestrian->inputs.count(name));
+    for (const auto& t : back.spec.tasks)
+        QVERIFY(!t.truth && t.explanation.empty());
+    QVERIFY_THROWS_EXCEPTION(core::ExerciseError, core::expectedAnswers(back));
+    back.spec.stripped = false;
+    const std::vector<double> trainer = core::expectedAnswers(e);
+    const std::vector<double> student = core::expectedAnswers(back);
+    QCOMPARE(student.size(), trainer.size());
+    for (std::size_t i = 0; i < trainer.size(); ++i)
+        QVERIFY2(std::abs(student[i] - trainer[i]) <= 1e-6 * std::abs(trainer[i]) + 1e-12,
+                 e.spec.tasks[i].id.c_str());
+}
+
+void TestExercise::showAndStripHideTheSecrets_data()
+{
+    galleryGradesItsOwnAnswers_data();
+}
+
+void TestExercise::showAndStripHideTheSecrets()
+{
+    QFETCH(QString, path);
+    const core::Exercise e = readGallery(path);
+    const QByteArray trainer = readAll(path);
+    QTemporaryDir dir;
+    const QString student = dir.filePath("student.trajecta.json");
+    const auto strip = runCli({"exercise", "strip", path, "-o", student});
+    QVERIFY2(strip.exitCode == 0, strip.err.constData());
+    const QByteArray stripped = readAll(student);
+    QVERIFY(!stripped.isEmpty());
+    const auto show = runCli({"exercise", "show", path});
+    QVERIFY2(show.exitCode == 0, show.err.constData());
+    const auto showMetric = runCli({"exercise", "show", path, "--units", "metric"});
+    QCOMPARE(showMetric.exitCode, 0);
+    const auto showStudent = runCli({"exercise", "show", student});
+    QCOMPARE(showStudent.exitCode, 0);
+    QCOMPARE(showStudent.out, show.out);
+
+    for (const Secret& s : secretsOf(e)) {
+        // The search finds the value where it is written: the trainer's copy.
+        QVERIFY2(!foundForm(trainer, s.si, s.dimension).isEmpty(), s.what.c_str());
+        for (const auto& [name, bytes] :
+             {std::pair{"show", show.out}, std::pair{"show --units metric", showMetric.out},
+              std::pair{"stripped copy", stripped}}) {
+            const QString found = foundForm(bytes, s.si, s.dimension);
+            QVERIFY2(found.isEmpty(),
+                     qPrintable(QString("%1 shows %2 as '%3'")
+                                    .arg(name, QString::fromStdString(s.what), found)));
+        }
+    }
+    // show never holds an expected answer either.
+    const std::vector<double> expected = core::expectedAnswers(e);
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        const QString found = foundForm(show.out, expected[i], e.spec.tasks[i].ask.dimension);
+        QVERIFY2(found.isEmpty(), qPrintable(QString::fromStdString(e.spec.tasks[i].id) +
+                                             " expected answer shown as " + found));
+    }
+}
+
+void TestExercise::cliGrades()
+{
+    const QString path = kGallery + "/m6-throw-distance.trajecta.json";
+    const core::Exercise e = readGallery(path);
+    const double expected = core::expectedAnswers(e).at(0);
+    // "34 mph"-style text with a space, as a shell passes --answer speed="31.5 mph".
+    const QString answer =
+        "speed=" + QString::number(core::fromSI(expected, "mph"), 'f', 2) + " mph";
+    const auto good = runCli({"exercise", "grade", path, "--answer", answer});
+    QVERIFY2(good.exitCode == 0, good.err.constData());
+    const auto doc = nlohmann::json::parse(good.out.toStdString());
+    const auto& t = doc["tasks"][0];
+    QCOMPARE(t["id"].get<std::string>(), std::string("speed"));
+    QVERIFY(t["correct"].get<bool>());
+    QCOMPARE(t["expected"]["unit"].get<std::string>(), std::string("mph"));
+    QCOMPARE(t["truth"]["unit"].get<std::string>(), std::string("mph"));
+    QVERIFY(std::abs(t["truth"]["value"].get<double>() - 31.5) < 0.01);
+    QVERIFY(t["truth"]["source"].get<std::string>().find("ARC-CSI") != std::string::npos);
+    QCOMPARE(doc["score"]["correct"].get<int>(), 1);
+
+    // --answer=ID=QUANTITY works too; unanswered: incorrect with null answer, exit 0.
+    const auto eq = runCli({"exercise", "grade", path, "--answer=" + answer});
+    QCOMPARE(eq.exitCode, 0);
+    const auto none = runCli({"exercise", "grade", path});
+    QCOMPARE(none.exitCode, 0);
+    const auto nd = nlohmann::json::parse(none.out.toStdString());
+    QVERIFY(nd["tasks"][0]["answer"].is_null());
+    QVERIFY(nd["tasks"][0]["error"].is_null());
+    QVERIFY(!nd["tasks"][0]["correct"].get<bool>());
+    // 50 % off in another unit: graded, incorrect.
+    const auto off =
+        runCli({"exercise", "grade", path, "--answer",
+                "speed=" + QString::number(core::fromSI(1.5 * expected, "km/h")) + " km/h"});
+    QCOMPARE(off.exitCode, 0);
+    QVERIFY(!nlohmann::json::parse(off.out.toStdString())["tasks"][0]["correct"].get<bool>());
+}
+
+void TestExercise::cliRefusesBadAnswers()
+{
+    const QString path = kGallery + "/m6-throw-distance.trajecta.json";
+    const QList<QPair<QString, QString>> bad{
+        {"speed=31 kg", "answer 'speed'"}, // wrong dimension
+        {"speed=31", "answer 'speed'"},    // no unit for a speed
+        {"speed=fast", "answer 'speed'"},  // not a quantity
+        {"sped=31 mph", "answer 'sped'"},  // unknown task id, with a suggestion
+        {"31 mph", "--answer '31 mph'"},   // no id
+    };
+    for (const auto& [arg, named] : bad) {
+        const auto r = runCli({"exercise", "grade", path, "--answer", arg});
+        QVERIFY2(r.exitCode == 2, qPrintable(arg));
+        QVERIFY2(r.out.isEmpty(), qPrintable(arg));
+        QVERIFY2(r.err.contains(named.toUtf8()), r.err.constData());
+    }
+    const auto twice =
+        runCli({"exercise", "grade", path, "--answer", "speed=31 mph", "--answer", "speed=30 mph"});
+    QCOMPARE(twice.exitCode, 2);
+    QVERIFY(twice.err.contains("speed"));
+    const auto suggestion = runCli({"exercise", "grade", path, "--answer", "sped=31 mph"});
+    QVERIFY(suggestion.err.contains("did you mean 'speed'"));
+    QCOMPARE(runCli({"exercise", "grade"}).exitCode, 2);
+    QCOMPARE(runCli({"exercise", "grde", path}).exitCode, 2);
+    QCOMPARE(runCli({"exercise", "strip", path}).exitCode, 2); // no -o
+    QCOMPARE(runCli({"exercise", "strip", path, "-o", path}).exitCode, 2);
+    QCOMPARE(runCli({"exercise", "show", path, "--answer", "speed=3 mph"}).exitCode, 2);
+    // An ordinary case is not an exercise.
+    const auto plain =
+        runCli({"exercise", "show",
+                QStringLiteral(TRAJECTA_EXAMPLES_DIR "/arc-csi-2017-m6.trajecta.json")});
+    QCOMPARE(plain.exitCode, 2);
+    QVERIFY(plain.err.contains("/exercise"));
+}
+
+void TestExercise::cliRefusesStudentCopy()
+{
+    QTemporaryDir dir;
+    const QString student = dir.filePath("s.trajecta.json");
+    const QString path = kGallery + "/iptm-pulse-end.trajecta.json";
+    QCOMPARE(runCli({"exercise", "strip", path, "-o", student}).exitCode, 0);
+    const auto r = runCli({"exercise", "grade", student, "--answer", "end_a=100 ms"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.out.isEmpty());
+    QVERIFY2(r.err.contains("trainer's copy"), r.err.constData());
+    // The student's copy is one file: its pulse tables are inline, so it works anywhere.
+    const QByteArray bytes = readAll(student);
+    QVERIFY(!bytes.contains(".csv"));
+    QVERIFY(bytes.contains("\"time_unit\""));
+    const core::Exercise s = core::readExerciseFile(student.toStdString());
+    QVERIFY(s.spec.stripped);
+    QVERIFY(s.c.edr && s.c.edr->recorders.at(0).recorder.pulse);
+}
+
+void TestExercise::readerNamesProblems()
+{
+    const QByteArray m6 = readAll(kGallery + "/m6-throw-distance.trajecta.json");
+    auto problemsOf = [&](const std::function<void(nlohmann::json&)>& edit) {
+        nlohmann::json doc = nlohmann::json::parse(m6.toStdString());
+        edit(doc);
+        try {
+            readText(doc.dump());
+        } catch (const core::CaseFileError& err) {
+            return core::formatProblems(err.file(), err.problems());
+        }
+        return std::string();
+    };
+    auto task = [](nlohmann::json& d) -> nlohmann::json& { return d["exercise"]["tasks"][0]; };
+    const std::vector<std::pair<std::function<void(nlohmann::json&)>, std::string>> cases{
+        {[](nlohmann::json& d) { d["exercise"]["topic"] = "throw-distanse"; },
+         "/exercise/topic: unknown topic 'throw-distanse'; did you mean 'throw-distance'?"},
+        {[](nlohmann::json& d) { d["exercise"]["hidden"] = {"m"}; },
+         "/exercise/hidden/0: 'm' is neither the solve's unknown nor free in the fit"},
+        {[](nlohmann::json& d) { d["pedestrian"]["inputs"].erase("vc0"); },
+         "/exercise/hidden/0: 'vc0' has no value"},
+        {[&](nlohmann::json& d) {
+             task(d)["tolerance"] = {{"relative", 0.7}};
+         },
+         "/exercise/tasks/0/tolerance/relative: found 0.7"},
+        {[&](nlohmann::json& d) {
+             task(d)["tolerance"] = {{"absolute", "2 ft"}};
+         },
+         "/exercise/tasks/0/tolerance/absolute"},
+        {[&](nlohmann::json& d) {
+             task(d)["ask"] = {{"inputs", "vc0"}};
+         },
+         "/exercise/tasks/0/ask"},
+        {[&](nlohmann::json& d) {
+             task(d)["ask"] = {{"edr", "closing_speed"}};
+         },
+         "the case has no edr section"},
+        {[&](nlohmann::json& d) { task(d)["unit"] = "kg"; }, "/exercise/tasks/0/unit"},
+        {[&](nlohmann::json& d) { task(d)["truth"]["value"] = "31 kg"; },
+         "/exercise/tasks/0/truth/value"},
+        {[&](nlohmann::json& d) { task(d)["id"] = "a=b"; }, "/exercise/tasks/0/id"},
+        {[&](nlohmann::json& d) { d["exercise"]["tasks"].push_back(task(d)); },
+         "/exercise/tasks/1/id: task id 'speed' is used twice"},
+        {[](nlohmann::json& d) { d["exercise"]["stripped"] = true; },
+         "has a value in /pedestrian/inputs of a student's copy"},
+        {[](nlohmann::json& d) { d["pedestrian"]["inputs"]["vc0"] = "fast"; },
+         "/pedestrian/inputs/vc0"},
+    };
+    for (const auto& [edit, message] : cases) {
+        const std::string problems = problemsOf(edit);
+        QVERIFY2(problems.find(message) != std::string::npos,
+                 (message + "\n got: " + problems).c_str());
+    }
+    QVERIFY(problemsOf([](nlohmann::json&) {}).empty());
+}
+
+QTEST_GUILESS_MAIN(TestExercise)
+#include "test_exercise.moc"
