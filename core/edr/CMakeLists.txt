@@ -8,6 +8,7 @@ trajecta_core_library(trajecta_edr
   vehicle.h vehicle.cpp
   corridor.h corridor.cpp
   pulse.h pulse.cpp
+  pulseimport.h pulseimport.cpp
   recorder.h recorder.cpp
   correction.h correction.cpp
   montecarlo.h montecarlo.cpp
