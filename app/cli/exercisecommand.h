@@ -22,6 +22,9 @@ inline constexpr std::string_view kExerciseUsage =
       "answer", "expected", "truth", "error", "tolerance", "correct"}]}. Needs the
       trainer's copy: a student's copy exits 2. A wrong dimension or an unknown task id
       exits 2 naming the answer; an exercise whose case gives no answer exits 3.
+  trajecta-cli exercise grade FILE --class ANSWERS.csv [--units U] [--samples N] [--seed S]
+      Grade a class: a CSV with a header "student,ID,ID,..." and one row per student
+      (an empty cell is unanswered). Prints {"students": [{"student", "score", "tasks"}]}.
   trajecta-cli exercise strip FILE -o STUDENT.trajecta.json
       Write the student's copy: no hidden input values, truths or explanations, pulse
       tables inline (docs/exercises.md).

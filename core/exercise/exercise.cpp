@@ -584,6 +584,86 @@ void writeExerciseFile(const Exercise& e, const std::filesystem::path& path)
     }
 }
 
+namespace {
+
+ordered_json askJson(const ExerciseAsk& a)
+{
+    ordered_json j = ordered_json::object();
+    switch (a.kind) {
+    case ExerciseAsk::Kind::Input:
+        j["input"] = a.name;
+        break;
+    case ExerciseAsk::Kind::Output:
+        j["output"] = a.name;
+        break;
+    case ExerciseAsk::Kind::TypeOne:
+        j["type_one"] = a.name;
+        break;
+    case ExerciseAsk::Kind::Skid:
+        j["skid"] = a.name;
+        break;
+    case ExerciseAsk::Kind::Uncertainty:
+        j["uncertainty"] = a.name;
+        break;
+    case ExerciseAsk::Kind::Edr:
+        j["edr"] = a.name;
+        j["recorder"] = a.recorder;
+        if (!a.percentile.empty())
+            j["percentile"] = a.percentile;
+        break;
+    }
+    return j;
+}
+
+ordered_json taskJson(const ExerciseTask& t)
+{
+    ordered_json j = ordered_json::object();
+    j["id"] = t.id;
+    j["question"] = t.question;
+    j["ask"] = askJson(t.ask);
+    if (!t.unit.empty())
+        j["unit"] = t.unit;
+    j["tolerance"] = t.tolerance.relative
+                         ? ordered_json{{"relative", t.tolerance.value}}
+                         : ordered_json{{"absolute", toOrderedJson(t.tolerance.absolute)}};
+    if (!t.hints.empty())
+        j["hints"] = t.hints;
+    if (!t.explanation.empty())
+        j["explanation"] = t.explanation;
+    if (t.truth) {
+        ordered_json truth = ordered_json::object();
+        truth["value"] = toOrderedJson(t.truth->value);
+        truth["source"] = t.truth->source;
+        j["truth"] = truth;
+    }
+    return j;
+}
+
+} // namespace
+
+ordered_json exerciseBlockJson(const ExerciseSpec& spec)
+{
+    ordered_json b = ordered_json::object();
+    b["brief"] = spec.brief;
+    b["topic"] = spec.topic;
+    b["level"] = spec.level;
+    b["hidden"] = spec.hidden;
+    ordered_json tasks = ordered_json::array();
+    for (const auto& t : spec.tasks)
+        tasks.push_back(taskJson(t));
+    b["tasks"] = tasks;
+    if (spec.stripped)
+        b["stripped"] = true;
+    return b;
+}
+
+Exercise makeExercise(const Case& c, const ExerciseSpec& spec)
+{
+    ordered_json doc = caseToOrderedJson(c);
+    doc["exercise"] = exerciseBlockJson(spec);
+    return readExercise(doc.dump(2), c.title.empty() ? "exercise" : c.title, c.baseDir);
+}
+
 Exercise stripExercise(const Exercise& e)
 {
     Exercise s = e;
@@ -637,8 +717,11 @@ double parseExerciseAnswer(const ExerciseTask& task, std::string_view text)
         std::string message = err.what();
         if (message.find("expected") == std::string::npos)
             message += "; expected " + example;
-        throw ExerciseError(task.id,
-                            "answer '" + task.id + "': '" + std::string(text) + "': " + message);
+        // The answer as given, unless the parser's message already quotes it.
+        const std::string quoted = "'" + std::string(text) + "'";
+        if (message.find(quoted) == std::string::npos)
+            message = quoted + ": " + message;
+        throw ExerciseError(task.id, "answer '" + task.id + "': " + message);
     }
 }
 

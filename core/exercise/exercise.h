@@ -117,6 +117,17 @@ std::string writeExercise(const Exercise& e);
 /// Writes atomically (temporary file, then rename).
 void writeExerciseFile(const Exercise& e, const std::filesystem::path& path);
 
+/// The block of `spec` written from its typed values, in the format's key order (brief,
+/// topic, level, hidden, tasks; a task's id, question, ask, unit, tolerance, hints,
+/// explanation, truth), as the desktop application's Save as Exercise writes it.
+nlohmann::ordered_json exerciseBlockJson(const ExerciseSpec& spec);
+
+/// A new exercise from a case and a spec made in code: the block is written from the spec
+/// and the whole file read back, so that it gets every check of a file. Throws
+/// CaseFileError listing the problems (a hidden input the case cannot find, a tolerance of
+/// the wrong dimension...).
+Exercise makeExercise(const Case& c, const ExerciseSpec& spec);
+
 /// The student's copy: the hidden inputs removed from the case, the truths and explanations
 /// removed from the tasks, pulse tables from files written inline (the copy is one file that
 /// can be handed out), and `stripped` set.

@@ -60,11 +60,11 @@ QList<QRegularExpression> printedForms(double si, core::Dimension d)
         if (!unit.empty() && std::abs(a - std::round(a)) < 1e-9)
             texts << QString::number(std::llround(a));
         texts.removeDuplicates();
-        const QString after =
-            unit.empty() ? QString()
-                         : QStringLiteral("(\\s*|,\\s*\"unit\"\\s*:\\s*\")") +
-                               QRegularExpression::escape(QString::fromStdString(unit)) +
-                               QStringLiteral("(?![A-Za-z/^*])");
+        const QString after = unit.empty()
+                                  ? QString()
+                                  : QStringLiteral("(\\s*|,\\s*\"unit\"\\s*:\\s*\")") +
+                                        QRegularExpression::escape(QString::fromStdString(unit)) +
+                                        QStringLiteral("(?![A-Za-z/^*])");
         for (const QString& t : texts)
             forms << QRegularExpression(QStringLiteral("(?<![0-9.])") +
                                         QRegularExpression::escape(t) +
@@ -138,6 +138,8 @@ private slots:
     void cliRefusesBadAnswers();
     void cliRefusesStudentCopy();
     void readerNamesProblems();
+    void madeInCodeRoundTrip();
+    void cliGradesAClass();
 };
 
 void TestExercise::galleryCoversEveryTopic()
@@ -424,6 +426,109 @@ void TestExercise::readerNamesProblems()
                  (message + "\n got: " + problems).c_str());
     }
     QVERIFY(problemsOf([](nlohmann::json&) {}).empty());
+}
+
+void TestExercise::madeInCodeRoundTrip()
+{
+    // Save as Exercise: any case, the hidden inputs and tasks picked in code, written, read
+    // back and graded; the file made is an exercise like the gallery's.
+    core::Case c = core::readCaseFile(TRAJECTA_EXAMPLES_DIR "/arc-csi-2017-s8.trajecta.json");
+    c.pedestrian->fit.reset();
+    core::PedestrianSolveSpec solve;
+    solve.unknown = "vc0";
+    solve.target = "sp";
+    solve.targetValue = c.pedestrian->measured.at("sp").value;
+    c.pedestrian->solve = solve;
+    core::ExerciseSpec spec;
+    spec.brief = "ARC-CSI 2017 test S8: find the speed from the throw distance.";
+    spec.topic = "throw-distance";
+    spec.level = "introductory";
+    spec.hidden = {"vc0"};
+    core::ExerciseTask t;
+    t.id = "speed";
+    t.question = "What was the speed at first contact?";
+    t.ask.kind = core::ExerciseAsk::Kind::Input;
+    t.ask.name = "vc0";
+    t.ask.dimension = core::Dimension::Speed;
+    t.unit = "mph";
+    t.tolerance.absolute =
+        core::Quantity::fromSI(core::toSI(1.0, "mph"), core::Dimension::Speed, "mph");
+    t.tolerance.value = t.tolerance.absolute.si;
+    t.truth = core::ExerciseTruth{core::Quantity::fromText("34 mph", core::Dimension::Speed),
+                                  "ARC-CSI 2017 test S8"};
+    spec.tasks.push_back(t);
+    const core::Exercise e = core::makeExercise(c, spec);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("s8.trajecta.json");
+    core::writeExerciseFile(e, path.toStdString());
+    const core::Exercise back = core::readExerciseFile(path.toStdString());
+    QCOMPARE(back.spec.tasks.size(), std::size_t{1});
+    QCOMPARE(back.spec.tasks[0].tolerance.value, t.tolerance.value);
+    QCOMPARE(core::writeExercise(back), core::writeExercise(e));
+    const double expected = core::expectedAnswers(back).at(0);
+    QVERIFY(std::abs(core::fromSI(expected, "mph") - 34.0) < 0.5);
+    const auto run =
+        runCli({"exercise", "grade", path, "--answer", answerArg(back.spec.tasks[0], expected)});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    QVERIFY(nlohmann::json::parse(run.out.toStdString())["tasks"][0]["correct"].get<bool>());
+    // A spec the case cannot support is refused with the file's checks.
+    core::ExerciseSpec bad = spec;
+    bad.hidden = {"m"};
+    QVERIFY_THROWS_EXCEPTION(core::CaseFileError, core::makeExercise(c, bad));
+    bad = spec;
+    bad.tasks[0].tolerance.relative = true;
+    bad.tasks[0].tolerance.value = 0.9;
+    QVERIFY_THROWS_EXCEPTION(core::CaseFileError, core::makeExercise(c, bad));
+}
+
+void TestExercise::cliGradesAClass()
+{
+    const QString path = kGallery + "/m6-fitting.trajecta.json";
+    const core::Exercise e = readGallery(path);
+    const std::vector<double> expected = core::expectedAnswers(e);
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("class.csv");
+    {
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("# answers of the M6 fitting exercise\n");
+        f.write("student,a0,fp,flight\n");
+        f.write(QString("Ada,%1,%2,\"%3 ft\"\n")
+                    .arg(expected[0])
+                    .arg(expected[1])
+                    .arg(core::fromSI(expected[2], "ft"))
+                    .toUtf8());
+        f.write(QString("Ben,%1,,%2 m\n").arg(1.5 * expected[0]).arg(expected[2]).toUtf8());
+    }
+    const auto run = runCli({"exercise", "grade", path, "--class", csv});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const auto doc = nlohmann::json::parse(run.out.toStdString());
+    QCOMPARE(doc["students"].size(), std::size_t{2});
+    QCOMPARE(doc["students"][0]["student"].get<std::string>(), std::string("Ada"));
+    QCOMPARE(doc["students"][0]["score"]["correct"].get<int>(), 3);
+    const auto& ben = doc["students"][1];
+    QCOMPARE(ben["score"]["correct"].get<int>(), 1);
+    QVERIFY(!ben["tasks"][0]["correct"].get<bool>());
+    QVERIFY(ben["tasks"][1]["answer"].is_null());
+    QVERIFY(ben["tasks"][2]["correct"].get<bool>());
+    // A bad cell names the file, the line, the student and the answer; a bad column its id.
+    {
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("student,a0\nAda,0.6\nBen,3 ft\n");
+    }
+    const auto bad = runCli({"exercise", "grade", path, "--class", csv});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY2(bad.err.contains("class.csv:3: Ben: answer 'a0'"), bad.err.constData());
+    {
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("student,a00\n");
+    }
+    const auto column = runCli({"exercise", "grade", path, "--class", csv});
+    QCOMPARE(column.exitCode, 2);
+    QVERIFY2(column.err.contains("class.csv:1: column answer 'a00'"), column.err.constData());
+    QCOMPARE(runCli({"exercise", "grade", path, "--class", csv, "--answer", "a0=0.6"}).exitCode, 2);
 }
 
 QTEST_GUILESS_MAIN(TestExercise)
