@@ -363,9 +363,9 @@ QString SolvePanel::uncertaintyText(const core::PedestrianAnalysis& a) const
             text += QStringLiteral("\n") + diagnosticMessage(d, units);
         return text;
     }
-    return tr("\nFrom the uncertain inputs (%1 Monte Carlo samples, seed %2, %3 outside "
-              "the model's domain): 5 % %4, median %5, 95 % %6.")
-        .arg(mc.requested)
+    return tr("\nFrom the uncertain inputs (%n Monte Carlo samples, seed %1, %2 outside "
+              "the model's domain): 5 % %3, median %4, 95 % %5.",
+              nullptr, static_cast<int>(mc.requested))
         .arg(mc.seed)
         .arg(mc.outsideDomain)
         .arg(formatDisplay(mc.p05.value, mc.dimension, units, 2),

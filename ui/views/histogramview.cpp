@@ -32,10 +32,9 @@ void HistogramView::mouseMoveEvent(QMouseEvent* e)
     auto value = [&](double si) {
         return render::formatDisplay(si, d.dimension, u, 2, d.speedStyle);
     };
-    emit readout(tr("%1 from %2 to %3: %4 of %5 samples")
+    emit readout(tr("%1 from %2 to %3: %4 of %n samples", nullptr, static_cast<int>(d.samples))
                      .arg(d.quantity, value(d.edges[*bin]), value(d.edges[*bin + 1]))
-                     .arg(d.counts[*bin])
-                     .arg(d.samples));
+                     .arg(d.counts[*bin]));
 }
 
 } // namespace trajecta::ui
