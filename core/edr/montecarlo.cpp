@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -238,10 +239,11 @@ struct ChunkTally {
     std::array<double, kEdrOutputCount> lo, hi;
 };
 
-// Samples [begin, end) from the stream (seed, chunk); the accepted samples' outputs are
-// written compacted from `begin` of each column of `out`.
+// Samples [begin, end) from the stream (seed, chunk); `sink(v)` receives the outputs of
+// every accepted sample, in sample order.
+template <class Sink>
 ChunkTally runChunk(const Kernel& kernel, std::uint64_t seed, std::uint64_t chunk,
-                    std::size_t begin, std::size_t end, double* const* out)
+                    std::size_t begin, std::size_t end, Sink& sink)
 {
     // A local copy: the compiler then knows the output stores cannot change it.
     const Kernel k = kernel;
@@ -251,11 +253,10 @@ ChunkTally runChunk(const Kernel& kernel, std::uint64_t seed, std::uint64_t chun
     double lo[kEdrOutputCount], hi[kEdrOutputCount];
     std::fill(lo, lo + kEdrOutputCount, kHuge);
     std::fill(hi, hi + kEdrOutputCount, -kHuge);
-    std::size_t failed = 0, cut = 0;
+    std::size_t failed = 0, cut = 0, accepted = 0;
     EdrChainInput c;
     c.ownVehicle = k.own + 1;
     ChainSample r;
-    std::size_t w = begin;
     for (std::size_t i = begin; i < end; ++i) {
         double ct, st;
         if (!k.draw(rng, c, ct, st) || !sampleChain(c, ct, st, k.own, r)) {
@@ -270,13 +271,13 @@ ChunkTally runChunk(const Kernel& kernel, std::uint64_t seed, std::uint64_t chun
         double v[kEdrOutputCount];
         k.outputs(r, v);
         for (int j = 0; j < kEdrOutputCount; ++j) {
-            out[j][w] = v[j];
             lo[j] = std::min(lo[j], v[j]);
             hi[j] = std::max(hi[j], v[j]);
         }
-        ++w;
+        sink(v);
+        ++accepted;
     }
-    tally.accepted = w - begin;
+    tally.accepted = accepted;
     tally.failed = failed;
     tally.cut = cut;
     std::copy(lo, lo + kEdrOutputCount, tally.lo.begin());
@@ -284,47 +285,81 @@ ChunkTally runChunk(const Kernel& kernel, std::uint64_t seed, std::uint64_t chun
     return tally;
 }
 
-// The reported histogram of a column and the fine one (kSub sub-bins per bin) that locates
-// the percentiles; `binIndex` gets each sample's sub-bin.
-struct FineHistogram {
-    std::size_t sub = 1; // sub-bins per reported bin
-    std::vector<std::uint32_t>& counts;
+// Writes the accepted samples' outputs compacted from `w` of each column.
+struct ColumnSink {
+    double* const* out;
+    std::size_t w;
+    [[gnu::always_inline]] void operator()(const double* v)
+    {
+        for (int j = 0; j < kEdrOutputCount; ++j)
+            out[j][w] = v[j];
+        ++w;
+    }
 };
 
-void histograms(const double* x, std::size_t n, EdrDistribution& d, int bins, FineHistogram& fine,
-                std::vector<std::uint16_t>& binIndex)
+// `bins` equal bins of [lo, lo + span]: the bin of a value. Signed conversion: one
+// instruction, where double -> size_t needs a branch. The position is clamped to [0, last]
+// before the conversion: an infinite span (extreme inputs) makes it NaN or infinite, and
+// converting those is undefined. Written so that NaN gives 0 and both clamps stay
+// branch-free (maxsd/minsd). The same function bins the kept columns and the re-drawn
+// samples, so both summaries count alike.
+struct Binning {
+    double lo = 0.0, scale = 0.0, last = 0.0;
+    Binning() = default;
+    Binning(double lo_, double span, std::size_t bins)
+        : lo(lo_), scale(span > 0.0 ? static_cast<double>(bins) / span : 0.0),
+          last(static_cast<double>(static_cast<std::int64_t>(bins) - 1))
+    {
+    }
+    [[gnu::always_inline]] std::size_t operator()(double v) const
+    {
+        const double f = (v - lo) * scale;
+        const double clamped = f > 0.0 ? (f < last ? f : last) : 0.0;
+        return static_cast<std::size_t>(static_cast<std::int64_t>(clamped));
+    }
+    /// Bin b's own interval (the edges of a bin refined further).
+    Binning inner(std::size_t b, std::size_t bins) const
+    {
+        if (scale == 0.0)
+            return Binning(lo, 0.0, bins);
+        const double l = lo + static_cast<double>(b) / scale;
+        return Binning(l, lo + static_cast<double>(b + 1) / scale - l, bins);
+    }
+};
+
+// The fine histogram (up to 128 sub-bins per reported bin, at most 65535 in all so that a
+// sample's sub-bin fits 16 bits) that locates the percentiles, over [min, max].
+Binning fineBinning(const EdrDistribution& d, int bins, std::size_t& sub)
 {
     const std::size_t coarse = static_cast<std::size_t>(std::max(bins, 1));
-    // Sub-bins per bin: up to 128, and at most 65535 in all so that a sample's sub-bin fits
-    // 16 bits (the gather pass scans those, eight at a time).
-    fine.sub = std::clamp<std::size_t>(65535 / coarse, 1, 128);
-    const std::size_t nFine = coarse * fine.sub;
-    fine.counts.assign(nFine, 0);
-    const double span = d.max - d.min;
-    const double scale = span > 0.0 ? static_cast<double>(nFine) / span : 0.0;
-    const double lo = d.min;
-    const auto last = static_cast<std::int64_t>(nFine - 1);
-    // Signed conversion: one instruction, where double -> size_t needs a branch.
-    // The position is clamped to [0, last] before the conversion: an infinite span (extreme
-    // inputs) makes it NaN or infinite, and converting those is undefined. Written so that
-    // NaN gives 0 and both clamps stay branch-free (maxsd/minsd).
-    const auto binOf = [=](double v) {
-        const double f = (v - lo) * scale;
-        const double clamped = f > 0.0 ? (f < static_cast<double>(last) ? f : last) : 0.0;
-        return static_cast<std::size_t>(static_cast<std::int64_t>(clamped));
-    };
-    binIndex.resize(n);
+    sub = std::clamp<std::size_t>(65535 / coarse, 1, 128);
+    return Binning(d.min, d.max - d.min, coarse * sub);
+}
+
+// The reported histogram from the fine one.
+void coarseHistogram(const std::vector<std::uint32_t>& fine, std::size_t sub, int bins,
+                     EdrDistribution& d)
+{
+    d.histogram.counts.assign(static_cast<std::size_t>(std::max(bins, 1)), 0);
+    for (std::size_t b = 0; b < fine.size(); ++b)
+        d.histogram.counts[b / sub] += fine[b];
+}
+
+// The reported histogram of a kept column and its fine one; `idx` gets each sample's sub-bin.
+void histograms(const double* x, std::size_t n, EdrDistribution& d, int bins,
+                std::vector<std::uint32_t>& fine, std::uint16_t* idx)
+{
+    std::size_t sub = 1;
+    const Binning binOf = fineBinning(d, bins, sub);
+    fine.assign(static_cast<std::size_t>(binOf.last) + 1, 0);
     // Raw pointers: the stores of the loop then cannot be taken for changes to the vectors.
-    std::uint16_t* const idx = binIndex.data();
-    std::uint32_t* const counts = fine.counts.data();
+    std::uint32_t* const counts = fine.data();
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t b = binOf(x[i]);
         idx[i] = static_cast<std::uint16_t>(b);
         ++counts[b];
     }
-    d.histogram.counts.assign(coarse, 0);
-    for (std::size_t b = 0; b < nFine; ++b)
-        d.histogram.counts[b / fine.sub] += fine.counts[b];
+    coarseHistogram(fine, sub, bins, d);
 }
 
 // Where the samples of ranks[q] sit: their sub-bin, the samples before it, and their slice
@@ -385,35 +420,35 @@ void gatherRankBins(const double* x, std::size_t n, const std::uint16_t* idx, co
         take(i);
 }
 
-// Buffers of the summary, kept by each summarising thread.
+// Buffers of the summary, kept by each summarising thread. The sub-bin index is allocated
+// without being zero-filled: every element is written before it is read.
 struct SummaryBuffers {
     std::vector<std::uint32_t> fine;
     std::vector<double> bucket;
-    std::vector<std::uint16_t> binIndex;
+    std::unique_ptr<std::uint16_t[]> binIndex;
+    std::size_t binIndexSize = 0;
 };
 
-// The distribution of one output column. The percentiles are the shared rule's order
+std::array<std::size_t, 3> percentileRanks(std::size_t n)
+{
+    return {percentileRank(0.05, n), percentileRank(0.50, n), percentileRank(0.95, n)};
+}
+
+// The distribution of one kept output column. The percentiles are the shared rule's order
 // statistics (stats/percentile.h) found without sorting: a fine histogram (up to 128
 // sub-bins per reported bin) finds the sub-bin that holds each rank, and nth_element runs
-// only on the few samples of that sub-bin. `mn`, `mx`: the column's extremes, gathered
-// while sampling.
-EdrDistribution summarise(const double* x, std::size_t n, double best, int bins, double mn,
-                          double mx, SummaryBuffers& buf)
+// only on the few samples of that sub-bin. `d` holds the best estimate and the column's
+// extremes, gathered while sampling.
+void summarise(const double* x, std::size_t n, int bins, SummaryBuffers& buf, EdrDistribution& d)
 {
-    EdrDistribution d;
-    d.best = best;
-    if (n == 0)
-        return d;
-    d.min = mn;
-    d.max = mx;
-    d.histogram.lo = d.min;
-    d.histogram.hi = d.max;
-    FineHistogram fine{1, buf.fine};
-    histograms(x, n, d, bins, fine, buf.binIndex);
-    const std::array<std::size_t, 3> ranks = {percentileRank(0.05, n), percentileRank(0.50, n),
-                                              percentileRank(0.95, n)};
+    if (buf.binIndexSize < n) {
+        buf.binIndex.reset(new std::uint16_t[n]);
+        buf.binIndexSize = n;
+    }
+    histograms(x, n, d, bins, buf.fine, buf.binIndex.get());
+    const std::array<std::size_t, 3> ranks = percentileRanks(n);
     const RankBins rb = locateRanks(buf.fine, ranks);
-    gatherRankBins(x, n, buf.binIndex.data(), rb, buf.bucket);
+    gatherRankBins(x, n, buf.binIndex.get(), rb, buf.bucket);
     std::array<double*, 3> targets = {&d.p05, &d.p50, &d.p95};
     for (int q = 0; q < 3; ++q) {
         double* first = buf.bucket.data() + rb.offset[q];
@@ -421,7 +456,6 @@ EdrDistribution summarise(const double* x, std::size_t n, double best, int bins,
         std::nth_element(first, k, first + buf.fine[rb.bin[q]]);
         *targets[q] = *k;
     }
-    return d;
 }
 
 std::size_t checkedSamples(std::size_t n)
@@ -440,49 +474,308 @@ unsigned threadCount(unsigned requested, std::size_t chunks)
         std::clamp<std::size_t>(threads ? threads : 1, 1, chunks ? chunks : 1));
 }
 
-// Moves the chunks' accepted samples together in chunk order (independent of the threads),
-// adds up their counts and returns the columns' extremes.
-std::array<std::pair<double, double>, kEdrOutputCount>
-gather(EdrMonteCarloResult& result, const std::vector<ChunkTally>& tallies, double* const* out)
+// One pass over the samples: every chunk on `threads` threads, `work(thread, chunk, begin,
+// end)`; progress is reported as done0 + share * (fraction of this pass). False when the
+// progress callback cancelled.
+template <class Work>
+bool sweep(std::size_t n, unsigned threads, const EdrMonteCarloSettings& s, double done0,
+           double share, Work&& work)
 {
-    std::size_t total = 0;
+    const std::size_t chunks = (n + EdrMonteCarlo::kChunk - 1) / EdrMonteCarlo::kChunk;
+    std::atomic<std::size_t> next{0}, done{0};
+    std::atomic<bool> cancel{false};
+    const auto worker = [&](unsigned thread) {
+        for (;;) {
+            const std::size_t chunk = next.fetch_add(1);
+            if (chunk >= chunks || cancel.load(std::memory_order_relaxed))
+                return;
+            const std::size_t begin = chunk * EdrMonteCarlo::kChunk;
+            const std::size_t end = std::min(n, begin + EdrMonteCarlo::kChunk);
+            work(thread, chunk, begin, end);
+            const std::size_t d = done.fetch_add(end - begin) + (end - begin);
+            const double f = std::min(1.0, done0 + share * static_cast<double>(d) / double(n));
+            if (s.progress && !s.progress(f))
+                cancel = true;
+        }
+    };
+    {
+        std::vector<std::jthread> pool;
+        for (unsigned t = 1; t < threads; ++t)
+            pool.emplace_back(worker, t);
+        worker(0);
+    }
+    return !cancel.load();
+}
+
+// Adds up the chunks' counts and returns the columns' extremes.
+std::array<std::pair<double, double>, kEdrOutputCount>
+addTallies(EdrMonteCarloResult& result, const std::vector<ChunkTally>& tallies)
+{
     std::array<std::pair<double, double>, kEdrOutputCount> range;
     range.fill({kHuge, -kHuge});
-    for (std::size_t k = 0; k < tallies.size(); ++k) {
-        const ChunkTally& t = tallies[k];
-        const std::size_t begin = k * EdrMonteCarlo::kChunk;
-        if (begin != total)
-            for (int j = 0; j < kEdrOutputCount; ++j)
-                std::copy(out[j] + begin, out[j] + begin + t.accepted, out[j] + total);
-        total += t.accepted;
+    for (const ChunkTally& t : tallies) {
+        result.accepted += t.accepted;
         result.failed += t.failed;
         result.cut += t.cut;
         for (int j = 0; j < kEdrOutputCount; ++j)
             range[j] = {std::min(range[j].first, t.lo[j]), std::max(range[j].second, t.hi[j])};
     }
-    result.accepted = total;
     return range;
 }
 
-// Summarises every output column, one column per thread: the percentile searches dominate.
-void summariseAll(EdrMonteCarloResult& result, int own,
-                  const std::array<std::pair<double, double>, kEdrOutputCount>& range, int bins,
-                  unsigned threads, double* const* out)
+// Moves the chunks' accepted samples together in chunk order (independent of the threads).
+void compact(const std::vector<ChunkTally>& tallies, double* const* out)
+{
+    std::size_t total = 0;
+    for (std::size_t k = 0; k < tallies.size(); ++k) {
+        const std::size_t begin = k * EdrMonteCarlo::kChunk, accepted = tallies[k].accepted;
+        if (begin != total)
+            for (int j = 0; j < kEdrOutputCount; ++j)
+                std::copy(out[j] + begin, out[j] + begin + accepted, out[j] + total);
+        total += accepted;
+    }
+}
+
+// Each output's best estimate and extremes, before its histogram and percentiles.
+void startDistributions(EdrMonteCarloResult& result, int own,
+                        const std::array<std::pair<double, double>, kEdrOutputCount>& range)
 {
     const Vec2 bestDv = result.bestChain.dvCg[own];
     const double best[kEdrOutputCount] = {bestDv.x, bestDv.y, std::hypot(bestDv.x, bestDv.y),
                                           result.bestChain.pdof, result.bestChain.closingSpeed};
+    for (int j = 0; j < kEdrOutputCount; ++j) {
+        EdrDistribution& d = result.outputs[j];
+        d.best = best[j];
+        if (result.accepted == 0)
+            continue;
+        d.min = d.histogram.lo = range[j].first;
+        d.max = d.histogram.hi = range[j].second;
+    }
+}
+
+// Summarises every kept output column, one column per thread: the percentile searches
+// dominate.
+void summariseAll(EdrMonteCarloResult& result, int bins, unsigned threads, double* const* out)
+{
+    if (result.accepted == 0)
+        return;
     std::atomic<int> nextOutput{0};
     const auto summariser = [&]() {
         SummaryBuffers buf;
         for (int j; (j = nextOutput.fetch_add(1)) < kEdrOutputCount;)
-            result.outputs[j] = summarise(out[j], result.accepted, best[j], bins, range[j].first,
-                                          range[j].second, buf);
+            summarise(out[j], result.accepted, bins, buf, result.outputs[j]);
     };
     std::vector<std::jthread> pool;
     for (unsigned t = 1; t < std::min<unsigned>(threads, kEdrOutputCount); ++t)
         pool.emplace_back(summariser);
     summariser();
+}
+
+// ---- Above the in-memory limit: the same summary from samples drawn again ----------------
+//
+// A chunk's samples depend only on (seed, chunk), so a pass can draw them again instead of
+// keeping them. Pass 1 counts and finds the extremes; pass 2 builds the fine histograms (the
+// same bins as for kept columns), which give the reported histogram and the sub-bin of each
+// percentile's rank; pass 3 gathers the samples of those sub-bins and selects the order
+// statistic, as for kept columns. A sub-bin holding more than kEdrGatherLimit samples (a
+// heavy tail stretches the range) is divided again, 4096 ways, in a further pass, until it
+// holds few enough or a single value. The percentiles are therefore the same exact order
+// statistics, with memory bounded by the histograms and the gathered sub-bins.
+
+constexpr std::size_t kRefineBins = 4096;
+constexpr int kMaxRefinements = 24;
+
+// One percentile being found: the nested bins its rank lies in, its rank among the samples
+// of the innermost bin, and how many samples that bin holds.
+struct RankSearch {
+    int column = 0;
+    double* result = nullptr;
+    std::vector<std::pair<Binning, std::size_t>> chain; // binning and the bin taken
+    std::size_t rank = 0, count = 0;
+    bool done = false;
+    [[gnu::always_inline]] bool holds(const double* v) const
+    {
+        const double x = v[column];
+        for (const auto& [binning, bin] : chain)
+            if (binning(x) != bin)
+                return false;
+        return true;
+    }
+};
+
+// What one thread finds in a pass for one search: the gathered samples, or the counts of
+// the innermost bin divided again and the extremes of its samples.
+struct SearchScratch {
+    std::vector<double> bucket;
+    std::vector<std::uint32_t> counts;
+    double lo = kHuge, hi = -kHuge;
+};
+
+// Pass 2: the fine histograms of every output, added up over the threads; starts the
+// searches of the three percentiles of each output.
+bool fineHistogramPass(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned threads,
+                       EdrMonteCarloResult& result, std::vector<RankSearch>& searches)
+{
+    std::array<Binning, kEdrOutputCount> binning;
+    std::array<std::size_t, kEdrOutputCount> sub{};
+    for (int j = 0; j < kEdrOutputCount; ++j)
+        binning[j] = fineBinning(result.outputs[j], s.bins, sub[j]);
+    const std::size_t nFine = static_cast<std::size_t>(binning[0].last) + 1;
+    std::vector<std::vector<std::uint32_t>> counts(threads * kEdrOutputCount,
+                                                   std::vector<std::uint32_t>(nFine, 0));
+    const bool ok = sweep(result.samples, threads, s, 1.0 / 3, 1.0 / 3,
+                          [&](unsigned t, std::size_t chunk, std::size_t b, std::size_t e) {
+                              std::vector<std::uint32_t>* c = &counts[t * kEdrOutputCount];
+                              auto sink = [&](const double* v) {
+                                  for (int j = 0; j < kEdrOutputCount; ++j)
+                                      ++c[j][binning[j](v[j])];
+                              };
+                              runChunk(kernel, s.seed, chunk, b, e, sink);
+                          });
+    const std::array<std::size_t, 3> ranks = percentileRanks(result.accepted);
+    for (int j = 0; j < kEdrOutputCount; ++j) {
+        std::vector<std::uint32_t>& fine = counts[static_cast<std::size_t>(j)];
+        for (unsigned t = 1; t < threads; ++t)
+            for (std::size_t b = 0; b < nFine; ++b)
+                fine[b] += counts[t * kEdrOutputCount + static_cast<std::size_t>(j)][b];
+        EdrDistribution& d = result.outputs[j];
+        coarseHistogram(fine, sub[j], s.bins, d);
+        const RankBins rb = locateRanks(fine, ranks);
+        double* targets[3] = {&d.p05, &d.p50, &d.p95};
+        for (int q = 0; q < 3; ++q)
+            searches.push_back({j,
+                                targets[q],
+                                {{binning[j], rb.bin[q]}},
+                                ranks[q] - rb.before[q],
+                                fine[rb.bin[q]],
+                                false});
+    }
+    return ok;
+}
+
+// What a pass found for one search, over all threads: selects the percentile from the
+// gathered samples, or takes the refined bin that holds the rank.
+void advanceSearch(RankSearch& r, const std::vector<SearchScratch*>& parts, bool gathered,
+                   const Binning& refine)
+{
+    if (gathered) {
+        std::vector<double> all;
+        all.reserve(r.count);
+        for (const SearchScratch* p : parts)
+            all.insert(all.end(), p->bucket.begin(), p->bucket.end());
+        if (r.rank >= all.size()) // cannot happen: a pass draws the same samples again
+            throw std::logic_error("EDR Monte Carlo: a re-drawn pass differs from the first");
+        const auto k = all.begin() + static_cast<std::ptrdiff_t>(r.rank);
+        std::nth_element(all.begin(), k, all.end());
+        *r.result = *k;
+        r.done = true;
+        return;
+    }
+    double lo = kHuge, hi = -kHuge;
+    std::vector<std::uint32_t> counts(kRefineBins, 0);
+    for (const SearchScratch* p : parts) {
+        lo = std::min(lo, p->lo);
+        hi = std::max(hi, p->hi);
+        for (std::size_t b = 0; b < kRefineBins; ++b)
+            counts[b] += p->counts[b];
+    }
+    if (lo == hi) { // every sample of the bin has the same value
+        *r.result = lo;
+        r.done = true;
+        return;
+    }
+    std::size_t before = 0, b = 0;
+    while (before + counts[b] <= r.rank)
+        before += counts[b++];
+    r.chain.push_back({refine, b});
+    r.rank -= before;
+    r.count = counts[b];
+}
+
+// Passes 3, 4, ...: gathers the samples of every search's bin that holds few enough, and
+// divides the others again, until every percentile is found.
+bool searchPasses(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned threads,
+                  std::size_t n, std::vector<RankSearch>& searches)
+{
+    for (int pass = 0;; ++pass) {
+        std::vector<RankSearch*> open;
+        for (RankSearch& r : searches)
+            if (!r.done)
+                open.push_back(&r);
+        if (open.empty())
+            return true;
+        const std::size_t m = open.size();
+        std::vector<char> gather(m);
+        std::vector<Binning> refine(m);
+        for (std::size_t i = 0; i < m; ++i) {
+            gather[i] = open[i]->count <= kEdrGatherLimit || pass >= kMaxRefinements;
+            const auto& [binning, bin] = open[i]->chain.back();
+            refine[i] = binning.inner(bin, kRefineBins);
+        }
+        std::vector<SearchScratch> scratch(threads * m);
+        for (std::size_t i = 0; i < threads * m; ++i)
+            if (!gather[i % m])
+                scratch[i].counts.assign(kRefineBins, 0);
+        const bool ok = sweep(n, threads, s, 2.0 / 3, 1.0 / 3,
+                              [&](unsigned t, std::size_t chunk, std::size_t b, std::size_t e) {
+                                  SearchScratch* own = &scratch[t * m];
+                                  auto sink = [&](const double* v) {
+                                      for (std::size_t i = 0; i < m; ++i) {
+                                          if (!open[i]->holds(v))
+                                              continue;
+                                          const double x = v[open[i]->column];
+                                          if (gather[i]) {
+                                              own[i].bucket.push_back(x);
+                                              continue;
+                                          }
+                                          ++own[i].counts[refine[i](x)];
+                                          own[i].lo = std::min(own[i].lo, x);
+                                          own[i].hi = std::max(own[i].hi, x);
+                                      }
+                                  };
+                                  runChunk(kernel, s.seed, chunk, b, e, sink);
+                              });
+        if (!ok)
+            return false;
+        for (std::size_t i = 0; i < m; ++i) {
+            std::vector<SearchScratch*> parts;
+            for (unsigned t = 0; t < threads; ++t)
+                parts.push_back(&scratch[t * m + i]);
+            advanceSearch(*open[i], parts, gather[i], refine[i]);
+        }
+    }
+}
+
+// The whole summary from samples drawn again (no column kept).
+void redrawnRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned threads,
+                EdrMonteCarloResult& result)
+{
+    const std::size_t n = result.samples;
+    const std::size_t chunks = (n + EdrMonteCarlo::kChunk - 1) / EdrMonteCarlo::kChunk;
+    std::vector<ChunkTally> tallies(chunks);
+    const auto noSink = [](const double*) {};
+    result.cancelled = !sweep(n, threads, s, 0.0, 1.0 / 3,
+                              [&](unsigned, std::size_t chunk, std::size_t b, std::size_t e) {
+                                  auto sink = noSink;
+                                  tallies[chunk] = runChunk(kernel, s.seed, chunk, b, e, sink);
+                              });
+    const auto range = addTallies(result, tallies);
+    startDistributions(result, kernel.own, range);
+    result.passes = 1;
+    if (result.cancelled || result.accepted == 0)
+        return;
+    std::vector<RankSearch> searches;
+    result.cancelled = !fineHistogramPass(kernel, s, threads, result, searches);
+    result.passes = 2;
+    if (result.cancelled)
+        return;
+    // Each pass of the searches draws the samples once more; the deepest search took as
+    // many passes as it has nested bins.
+    result.cancelled = !searchPasses(kernel, s, threads, n, searches);
+    std::size_t deepest = 0;
+    for (const RankSearch& r : searches)
+        deepest = std::max(deepest, r.chain.size());
+    result.passes += deepest;
 }
 
 } // namespace
@@ -533,40 +826,35 @@ EdrMonteCarloResult EdrMonteCarlo::run(const EdrMonteCarloInput& in,
     const std::size_t n = checkedSamples(settings.samples);
     result.samples = n;
     result.bestStatus = solveEdrChain(bestChainInput(in), result.bestChain);
-    for (auto& col : m_out)
-        if (col.size() < n)
-            col.resize(n);
-    double* out[kEdrOutputCount];
-    for (int j = 0; j < kEdrOutputCount; ++j)
-        out[j] = m_out[j].data();
-
     const Kernel kernel(in, result);
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
-    std::vector<ChunkTally> tallies(chunks);
-    std::atomic<std::size_t> next{0}, done{0};
-    std::atomic<bool> cancel{false};
-    const auto worker = [&]() {
-        for (;;) {
-            const std::size_t chunk = next.fetch_add(1);
-            if (chunk >= chunks || cancel.load(std::memory_order_relaxed))
-                return;
-            const std::size_t begin = chunk * kChunk, end = std::min(n, begin + kChunk);
-            tallies[chunk] = runChunk(kernel, settings.seed, chunk, begin, end, out);
-            const std::size_t d = done.fetch_add(end - begin) + (end - begin);
-            if (settings.progress && !settings.progress(static_cast<double>(d) / double(n)))
-                cancel = true;
-        }
-    };
     const unsigned threads = threadCount(settings.threads, chunks);
-    {
-        std::vector<std::jthread> pool;
-        for (unsigned t = 1; t < threads; ++t)
-            pool.emplace_back(worker);
-        worker();
+    if (n > settings.keepLimit) {
+        redrawnRun(kernel, settings, threads, result);
+        return result;
     }
-    result.cancelled = cancel.load();
-    const auto range = gather(result, tallies, out);
-    summariseAll(result, kernel.own, range, settings.bins, threads, out);
+    // Allocated once, not zero-filled (every element read was written), reused by later runs.
+    if (m_capacity < n) {
+        for (auto& col : m_out) {
+            col.reset();
+            col.reset(new double[n]);
+        }
+        m_capacity = n;
+    }
+    double* out[kEdrOutputCount];
+    for (int j = 0; j < kEdrOutputCount; ++j)
+        out[j] = m_out[j].get();
+    std::vector<ChunkTally> tallies(chunks);
+    result.cancelled = !sweep(n, threads, settings, 0.0, 1.0,
+                              [&](unsigned, std::size_t chunk, std::size_t b, std::size_t e) {
+                                  ColumnSink sink{out, b};
+                                  tallies[chunk] =
+                                      runChunk(kernel, settings.seed, chunk, b, e, sink);
+                              });
+    const auto range = addTallies(result, tallies);
+    compact(tallies, out);
+    startDistributions(result, kernel.own, range);
+    summariseAll(result, settings.bins, threads, out);
     return result;
 }
 

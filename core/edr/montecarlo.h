@@ -20,6 +20,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -63,13 +64,26 @@ struct EdrMonteCarloInput {
     EdrSelectionCuts cuts;
 };
 
-// kEdrMaxSamples, the most samples a run keeps, is in the rule table (edr/rules.h).
+// kEdrMaxSamples, the most samples a run draws, is in the rule table (edr/rules.h).
+
+/// Up to this many samples a run keeps the accepted samples' outputs in memory (40 bytes a
+/// sample: 42 MB here). Above it, memory stays bounded: nothing per sample is kept, and
+/// the same summary (histograms, and the percentiles as the same exact order statistics)
+/// is taken from the samples drawn again, chunk by chunk, in three or more passes
+/// (montecarlo.cpp, "Above the in-memory limit").
+inline constexpr std::size_t kEdrKeepLimit = std::size_t(1) << 20;
+/// Above the in-memory limit, a percentile's samples are gathered once the histogram bin
+/// that holds its rank has at most this many (2 MB); a fuller bin is divided again.
+inline constexpr std::size_t kEdrGatherLimit = std::size_t(1) << 18;
 
 struct EdrMonteCarloSettings {
     std::size_t samples = 100000;
     std::uint64_t seed = 1;
     unsigned threads = 0; ///< 0: all hardware threads
     int bins = 40;        ///< histogram bins
+    /// Samples up to which the outputs are kept in memory (the default kEdrKeepLimit; a
+    /// test lowers it to compare both ways of summarising).
+    std::size_t keepLimit = kEdrKeepLimit;
     /// Called from worker threads with the fraction done; return false to cancel.
     /// Must be thread-safe.
     std::function<bool(double)> progress;
@@ -103,15 +117,18 @@ struct EdrMonteCarloResult {
     std::size_t failed = 0;
     std::size_t cut = 0; ///< rejected by the selection cuts
     bool cancelled = false;
+    /// How many times the samples were drawn: 1 when kept in memory, 3 or more above
+    /// keepLimit (the same numbers each time).
+    std::size_t passes = 1;
     EdrChainResult bestChain; ///< the chain at the best-estimate inputs
     EdrStatus bestStatus = EdrStatus::Ok;
     std::array<EdrDistribution, kEdrOutputCount> outputs;
     const EdrDistribution& operator[](EdrOutput o) const { return outputs[int(o)]; }
 };
 
-/// Runs the Monte Carlo. Keeps its sample buffers between runs, so repeated runs (a GUI
-/// slider, a benchmark) do not allocate. Throws std::invalid_argument for more than
-/// kEdrMaxSamples samples.
+/// Runs the Monte Carlo. Keeps its sample buffers between runs and recorders, so repeated
+/// runs (a GUI slider, a benchmark, a case's recorders) do not allocate. Throws
+/// std::invalid_argument for more than kEdrMaxSamples samples.
 class EdrMonteCarlo {
 public:
     EdrMonteCarloResult run(const EdrMonteCarloInput& input, const EdrMonteCarloSettings& s);
@@ -120,7 +137,8 @@ public:
     static constexpr std::size_t kChunk = 16384;
 
 private:
-    std::array<std::vector<double>, kEdrOutputCount> m_out;
+    std::array<std::unique_ptr<double[]>, kEdrOutputCount> m_out;
+    std::size_t m_capacity = 0;
 };
 
 /// The chain input at the best estimates of a Monte Carlo input.

@@ -127,6 +127,8 @@ private slots:
     void monteCarloBracketsTruth();
     void monteCarloCuts();
     void monteCarloCorridorWidens();
+    void monteCarloRedrawnEqualsKept_data();
+    void monteCarloRedrawnEqualsKept();
 };
 
 void TestEdrCorrection::publishedExample_data()
@@ -788,6 +790,54 @@ void TestEdrCorrection::monteCarloCorridorWidens()
     const auto width = [](const EdrDistribution& d) { return d.p95 - d.p05; };
     QVERIFY(width(with[EdrOutput::ClosingSpeed]) > width(without[EdrOutput::ClosingSpeed]));
     QCOMPARE(with[EdrOutput::ClosingSpeed].best, without[EdrOutput::ClosingSpeed].best);
+}
+
+void TestEdrCorrection::monteCarloRedrawnEqualsKept_data()
+{
+    QTest::addColumn<bool>("heavyTail");
+    QTest::addColumn<bool>("cuts");
+    QTest::newRow("published ranges") << false << false;
+    QTest::newRow("published ranges, cuts") << false << true;
+    // Vehicle 2's mass normal with an sd as large as itself (truncated to m > 0): the mass
+    // ratio and the closing speed get a tail so long that the histogram bin holding the
+    // percentiles holds more than kEdrGatherLimit samples and is divided again.
+    QTest::newRow("heavy tail") << true << false;
+}
+
+void TestEdrCorrection::monteCarloRedrawnEqualsKept()
+{
+    // Above keepLimit nothing per sample is kept: the summary comes from the samples drawn
+    // again. It must be the very same numbers (counts, extremes, percentiles, histograms).
+    QFETCH(bool, heavyTail);
+    QFETCH(bool, cuts);
+    EdrMonteCarloInput in = publishedRanges({24.19, 5.09}, -90.0, {-7.80, -1.50});
+    if (heavyTail)
+        in.vehicles[1].mass =
+            EdrSampledValue::normal(in.vehicles[1].mass.best, in.vehicles[1].mass.best);
+    in.vehicles[1].mass.limits = SampleLimits::above(0.0);
+    if (cuts)
+        in.cuts.dv1Cg = std::make_pair(toSI(6.2, "mph"), toSI(6.5, "mph"));
+    EdrMonteCarloSettings s;
+    s.samples = heavyTail ? 300000 : 100000;
+    s.seed = 7;
+    s.threads = 2;
+    EdrMonteCarlo mc;
+    const EdrMonteCarloResult kept = mc.run(in, s);
+    s.keepLimit = 0;
+    const EdrMonteCarloResult redrawn = mc.run(in, s);
+    QCOMPARE(kept.passes, std::size_t(1));
+    QVERIFY(redrawn.passes >= (heavyTail ? 4u : 3u));
+    QVERIFY(!redrawn.cancelled);
+    QCOMPARE(redrawn.accepted, kept.accepted);
+    QCOMPARE(redrawn.failed, kept.failed);
+    QCOMPARE(redrawn.cut, kept.cut);
+    for (int j = 0; j < kEdrOutputCount; ++j)
+        QVERIFY2(sameDistribution(kept.outputs[j], redrawn.outputs[j]), edrOutputKey(EdrOutput(j)));
+    // One thread draws the same again.
+    s.threads = 1;
+    const EdrMonteCarloResult one = mc.run(in, s);
+    for (int j = 0; j < kEdrOutputCount; ++j)
+        QVERIFY(sameDistribution(one.outputs[j], redrawn.outputs[j]));
 }
 
 QTEST_GUILESS_MAIN(TestEdrCorrection)
