@@ -27,6 +27,7 @@ struct ExerciseArguments {
     core::RunOptions options;
     std::vector<std::string> answers; ///< "ID=QUANTITY" as given
     std::string classFile;            ///< --class: a CSV of the class's answers
+    bool keepRequests = true;         ///< strip: false with --no-requests
 };
 
 const char* const kSubcommands = "show, grade or strip";
@@ -47,7 +48,7 @@ ExerciseArguments parseExerciseArguments(const std::vector<std::string>& args)
     const std::vector<std::string> known =
         a.sub == "show" ? std::vector<std::string>{"--units"}
         : a.sub == "strip"
-            ? std::vector<std::string>{"-o", "--output"}
+            ? std::vector<std::string>{"-o", "--output", "--no-requests"}
             : std::vector<std::string>{"--answer", "--class", "--units", "--samples", "--seed"};
     for (ArgumentCursor c(args, 1); c.next();) {
         const std::string& arg = c.arg();
@@ -63,6 +64,8 @@ ExerciseArguments parseExerciseArguments(const std::vector<std::string>& args)
             a.units = trajecta::cli::parseUnitsOption(c.value());
         } else if (a.sub == "strip" && (arg == "-o" || arg == "--output")) {
             a.output = c.value();
+        } else if (a.sub == "strip" && arg == "--no-requests") {
+            a.keepRequests = false;
         } else {
             trajecta::cli::throwUnknownOption(arg, "exercise " + a.sub, known,
                                               "; see trajecta-cli help exercise");
@@ -237,7 +240,7 @@ int stripCommand(const ExerciseArguments& a)
                          "' is the trainer's copy itself; expected another file"};
     const core::Exercise e = core::readExerciseFile(a.file);
     try {
-        core::writeExerciseFile(core::stripExercise(e), a.output);
+        core::writeExerciseFile(core::stripExercise(e, a.keepRequests), a.output);
     } catch (const std::runtime_error& err) {
         std::cerr << "trajecta-cli: " << err.what() << '\n';
         return core::kExitBadInput;

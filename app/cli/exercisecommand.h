@@ -25,9 +25,10 @@ inline constexpr std::string_view kExerciseUsage =
   trajecta-cli exercise grade FILE --class ANSWERS.csv [--units U] [--samples N] [--seed S]
       Grade a class: a CSV with a header "student,ID,ID,..." and one row per student
       (an empty cell is unanswered). Prints {"students": [{"student", "score", "tasks"}]}.
-  trajecta-cli exercise strip FILE -o STUDENT.trajecta.json
+  trajecta-cli exercise strip FILE -o STUDENT.trajecta.json [--no-requests]
       Write the student's copy: no hidden input values, truths or explanations, pulse
-      tables inline (docs/exercises.md).
+      tables inline (docs/exercises.md); --no-requests also leaves out the pedestrian
+      solve and fit, for the student to set up.
 )";
 
 } // namespace trajecta::cli

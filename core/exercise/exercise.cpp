@@ -377,7 +377,8 @@ void readHidden(JsonReader& r, const json& obj, const std::string& ptr, const Ca
                              "expected it removed (trajecta-cli exercise strip)");
         const bool solved = pc.solve && pc.solve->unknown == name;
         const bool fitted = pc.fit && pc.fit->free.count(name) != 0;
-        if (!solved && !fitted)
+        // A student's copy may leave the solve and the fit to the student.
+        if (!s.stripped && !solved && !fitted)
             r.problem(p, "'" + name +
                              "' is neither the solve's unknown nor free in the fit, "
                              "so the student could not find it; expected an input "
@@ -664,10 +665,14 @@ Exercise makeExercise(const Case& c, const ExerciseSpec& spec)
     return readExercise(doc.dump(2), c.title.empty() ? "exercise" : c.title, c.baseDir);
 }
 
-Exercise stripExercise(const Exercise& e)
+Exercise stripExercise(const Exercise& e, bool keepRequests)
 {
     Exercise s = e;
     s.c = studentCase(e);
+    if (!keepRequests && s.c.pedestrian) {
+        s.c.pedestrian->solve.reset();
+        s.c.pedestrian->fit.reset();
+    }
     inlinePulses(s.c);
     s.c.baseDir.clear();
     for (auto& t : s.spec.tasks) {

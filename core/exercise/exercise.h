@@ -130,8 +130,10 @@ Exercise makeExercise(const Case& c, const ExerciseSpec& spec);
 
 /// The student's copy: the hidden inputs removed from the case, the truths and explanations
 /// removed from the tasks, pulse tables from files written inline (the copy is one file that
-/// can be handed out), and `stripped` set.
-Exercise stripExercise(const Exercise& e);
+/// can be handed out), and `stripped` set. With `keepRequests` false the pedestrian `solve`
+/// and `fit` are removed too, so that the student must set them up (the brief then gives
+/// what they need, such as the fit's bounds).
+Exercise stripExercise(const Exercise& e, bool keepRequests = true);
 
 /// The case as the student works it: the hidden inputs removed, so that the fit or the
 /// solve finds them. Grading analyses this case.

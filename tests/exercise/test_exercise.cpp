@@ -370,6 +370,16 @@ void TestExercise::cliRefusesStudentCopy()
     const core::Exercise s = core::readExerciseFile(student.toStdString());
     QVERIFY(s.spec.stripped);
     QVERIFY(s.c.edr && s.c.edr->recorders.at(0).recorder.pulse);
+
+    // --no-requests: the student sets up the solve; the copy is still an exercise.
+    const QString bare = dir.filePath("bare.trajecta.json");
+    const QString m6 = kGallery + "/m6-throw-distance.trajecta.json";
+    QCOMPARE(runCli({"exercise", "strip", m6, "-o", bare, "--no-requests"}).exitCode, 0);
+    const core::Exercise b = core::readExerciseFile(bare.toStdString());
+    QVERIFY(b.spec.stripped && !b.c.pedestrian->solve && !b.c.pedestrian->inputs.count("vc0"));
+    QVERIFY(!readAll(bare).contains("\"solve\""));
+    QCOMPARE(runCli({"exercise", "show", bare}).exitCode, 0);
+    QCOMPARE(runCli({"exercise", "grade", bare}).exitCode, 2);
 }
 
 void TestExercise::readerNamesProblems()
