@@ -1,4 +1,4 @@
-# The main()s: trajecta-cli (headless) and trajecta (GUI).
+# The main()s: trajecta-cli (headless), trajecta-report (its report command) and trajecta (GUI).
 
 include(GNUInstallDirs)
 
@@ -16,17 +16,16 @@ function(trajecta_install_program target component)
   endif()" COMPONENT ${component})
 endfunction()
 
-# trajecta-cli: headless; run and check use the core only (no Qt start-up), so they run on
-# servers and in CI.
-add_executable(trajecta-cli cli/main.cpp cli/arguments.h)
+# trajecta-cli: headless, the core only (no Qt linked or started), so that it runs on servers
+# and in CI and starts in milliseconds. `report` hands over to trajecta-report, looked for
+# next to trajecta-cli and then in the install bin folder.
+add_executable(trajecta-cli cli/main.cpp cli/arguments.h cli/usage.h
+               cli/reporthandover.h cli/reporthandover.cpp
+               cli/exercisecommand.h cli/exercisecommand.cpp)
 target_link_libraries(trajecta-cli PRIVATE Trajecta::Core)
-# `report` renders the GUI's report offscreen, so it needs the UI library; without the GUI
-# the command says it was built without reports.
-if(TRAJECTA_BUILD_GUI)
-  target_sources(trajecta-cli PRIVATE cli/reportcommand.h cli/reportcommand.cpp)
-  target_link_libraries(trajecta-cli PRIVATE Trajecta::Ui)
-  target_compile_definitions(trajecta-cli PRIVATE TRAJECTA_WITH_REPORTS)
-endif()
+set_target_properties(trajecta-cli PROPERTIES AUTOMOC OFF)
+target_compile_definitions(trajecta-cli PRIVATE
+  TRAJECTA_INSTALL_BINDIR="${CMAKE_INSTALL_FULL_BINDIR}")
 trajecta_install_program(trajecta-cli cli)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/examples/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/trajecta/examples COMPONENT cli
@@ -34,6 +33,13 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/examples/
 
 # trajecta (GUI): the desktop application, when TRAJECTA_BUILD_GUI is ON.
 if(TRAJECTA_BUILD_GUI)
+  # trajecta-report: `trajecta-cli report`, the GUI's report rendered offscreen; it needs the
+  # GUI libraries, so it is in the gui package (packaging/README.md).
+  add_executable(trajecta-report report/main.cpp)
+  target_include_directories(trajecta-report PRIVATE cli)
+  target_link_libraries(trajecta-report PRIVATE Trajecta::Ui)
+  trajecta_install_program(trajecta-report gui)
+
   add_executable(trajecta gui/main.cpp)
   target_link_libraries(trajecta PRIVATE Trajecta::Ui)
   # The window icon, the same SVG as the desktop icon (packaging/CMakeLists.txt).

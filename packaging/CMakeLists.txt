@@ -40,7 +40,7 @@ set(outputs "${gen}/changelog.gz")
 
 set(pages trajecta-cli)
 if(TRAJECTA_BUILD_GUI)
-  list(APPEND pages trajecta)
+  list(APPEND pages trajecta trajecta-report)
 endif()
 foreach(page IN LISTS pages)
   configure_file("man/${page}.1.in" "${gen}/${page}.1" @ONLY)
@@ -91,7 +91,7 @@ if(TRAJECTA_BUILD_GUI)
           DESTINATION "${CMAKE_INSTALL_DATADIR}/mime/packages" COMPONENT gui)
   install(FILES "${gen}/${TRAJECTA_APP_ID}.metainfo.xml"
           DESTINATION "${CMAKE_INSTALL_DATADIR}/metainfo" COMPONENT gui)
-  install(FILES "${gen}/trajecta.1.gz" DESTINATION "${CMAKE_INSTALL_MANDIR}/man1"
+  install(FILES "${gen}/trajecta.1.gz" "${gen}/trajecta-report.1.gz" DESTINATION "${CMAKE_INSTALL_MANDIR}/man1"
           COMPONENT gui)
   install(FILES "${gen}/copyright" "${gen}/changelog.gz"
           DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/trajecta" COMPONENT gui)

@@ -7,6 +7,8 @@
 #include <QProcessEnvironment>
 #include <QStringList>
 
+#include <functional>
+
 namespace trajecta::testing {
 
 /// What one run of the command line left: its exit status and both output streams.
@@ -15,12 +17,27 @@ struct CliRun {
     QByteArray out, err;
 };
 
+/// How to start it, beyond the arguments and the environment.
+struct CliSetup {
+    QString workingDirectory;   ///< empty: the test's own
+    QString standardOutputFile; ///< empty: read into CliRun::out; "/dev/full" to fail writes
+    /// Run in the child before exec (resource limits: a file-size limit as a full disk).
+    std::function<void()> childModifier;
+};
+
 /// Runs trajecta-cli with `args` in `env` and waits for it (at most a minute).
 inline CliRun runCli(const QStringList& args,
-                     const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment())
+                     const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment(),
+                     const CliSetup& setup = {})
 {
     QProcess p;
     p.setProcessEnvironment(env);
+    if (!setup.workingDirectory.isEmpty())
+        p.setWorkingDirectory(setup.workingDirectory);
+    if (!setup.standardOutputFile.isEmpty())
+        p.setStandardOutputFile(setup.standardOutputFile);
+    if (setup.childModifier)
+        p.setChildProcessModifier(setup.childModifier);
     p.start(QStringLiteral(TRAJECTA_CLI_PATH), args);
     CliRun r;
     if (!p.waitForFinished(60000) || p.exitStatus() != QProcess::NormalExit)

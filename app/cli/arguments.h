@@ -1,11 +1,11 @@
 #pragma once
 
-// Command-line parsing shared by the trajecta-cli commands: one walk over the arguments
-// ("--name value" and "--name=value"), whole numbers, and the --units, --samples and --seed
-// options that run and report share.
+// Command-line parsing shared by the trajecta-cli commands and trajecta-report: one walk over
+// the arguments ("--name value", "--name=value", "--" ending the options), whole numbers, and
+// the --units, --samples and --seed options that run and report share.
 
-#include "output/caserunner.h"
 #include "casefile/jsonreader.h"
+#include "output/caserunner.h"
 #include "output/runoptions.h"
 #include "units/units.h"
 
@@ -24,6 +24,19 @@ struct UsageError {
     std::string message;
 };
 
+/// The name the messages start with ("trajecta-cli: ..."), and the command whose usage they
+/// point to ("see trajecta-cli help report"). trajecta-report sets both when it runs as
+/// `trajecta-cli report`, so that the hand-over prints the messages the command always did.
+struct ProgramName {
+    std::string name = "trajecta-cli";
+    std::string helpHint = "trajecta-cli --help";
+};
+inline ProgramName& programName()
+{
+    static ProgramName p;
+    return p;
+}
+
 template <typename T> T parseWholeNumber(std::string_view text, const std::string& option)
 {
     T value{};
@@ -34,7 +47,8 @@ template <typename T> T parseWholeNumber(std::string_view text, const std::strin
 }
 
 /// Walks the arguments from index `first`; an option's value is the text after '=' or the
-/// next argument.
+/// next argument. "--" ends the options: every argument after it is a plain argument (a case
+/// file named "-x.trajecta.json"), and "-" alone is never an option (it means stdout for -o).
 class ArgumentCursor {
 public:
     ArgumentCursor(const std::vector<std::string>& args, std::size_t first)
@@ -49,7 +63,11 @@ public:
             return false;
         m_arg = m_args[m_next++];
         m_inline.reset();
-        if (m_arg.rfind("--", 0) == 0) {
+        if (!m_optionsEnded && m_arg == "--") {
+            m_optionsEnded = true;
+            return next();
+        }
+        if (!m_optionsEnded && m_arg.rfind("--", 0) == 0) {
             if (const std::size_t eq = m_arg.find('='); eq != std::string::npos) {
                 m_inline = m_arg.substr(eq + 1);
                 m_arg = m_arg.substr(0, eq);
@@ -59,7 +77,9 @@ public:
     }
     /// The current argument (an option without its "=value").
     const std::string& arg() const { return m_arg; }
-    bool isOption() const { return m_arg.size() > 1 && m_arg[0] == '-'; }
+    bool isOption() const { return !m_optionsEnded && m_arg.size() > 1 && m_arg[0] == '-'; }
+    /// Whether the current argument is the option `name` (never after "--").
+    bool is(std::string_view name) const { return isOption() && m_arg == name; }
     /// The current option's value; a UsageError when it has none.
     std::string value()
     {
@@ -73,6 +93,7 @@ public:
 private:
     const std::vector<std::string>& m_args;
     std::size_t m_next;
+    bool m_optionsEnded = false;
     std::string m_arg;
     std::optional<std::string> m_inline;
 };
@@ -100,10 +121,20 @@ inline void takeCasePath(std::string& casePath, const std::string& arg)
     casePath = arg;
 }
 
+/// Whether `args` from index `first` ask for help (--help or -h before any "--").
+inline bool asksForHelp(const std::vector<std::string>& args, std::size_t first)
+{
+    for (std::size_t i = first; i < args.size() && args[i] != "--"; ++i)
+        if (args[i] == "--help" || args[i] == "-h")
+            return true;
+    return false;
+}
+
 /// Prints a bad command line or a bad case file on stderr; returns the exit status (2).
 inline int reportBadInput(const UsageError& e)
 {
-    std::cerr << "trajecta-cli: " << e.message << "\n(see trajecta-cli --help)\n";
+    std::cerr << programName().name << ": " << e.message << "\n(see " << programName().helpHint
+              << ")\n";
     return core::kExitBadInput;
 }
 inline int reportBadInput(const core::CaseFileError& e)
@@ -123,18 +154,22 @@ inline core::UnitSystem parseUnitsOption(const std::string& v)
     }
 }
 
-/// Takes --units, --samples or --seed at the cursor into `options`; false for any other
+/// Takes --units, --samples, --seed or --threads at the cursor into `options`; false for any other
 /// argument.
 inline bool parseRunOption(ArgumentCursor& c, core::RunOptions& options)
 {
-    if (c.arg() == "--units") {
+    if (c.is("--units")) {
         options.units = parseUnitsOption(c.value());
-    } else if (c.arg() == "--samples") {
+    } else if (c.is("--samples")) {
         options.samples = parseWholeNumber<std::size_t>(c.value(), "--samples");
         if (*options.samples == 0)
             throw UsageError{"--samples: expected at least 1"};
-    } else if (c.arg() == "--seed") {
+    } else if (c.is("--seed")) {
         options.seed = parseWholeNumber<std::uint64_t>(c.value(), "--seed");
+    } else if (c.is("--threads")) {
+        options.threads = parseWholeNumber<unsigned>(c.value(), "--threads");
+        if (options.threads == 0 || options.threads > 1024)
+            throw UsageError{"--threads: expected 1 to 1024"};
     } else {
         return false;
     }

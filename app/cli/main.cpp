@@ -1,94 +1,143 @@
 // trajecta-cli: runs and checks case files without a display (docs/case-file-and-cli.md).
 // Only argument parsing lives here; the computation is trajecta::core::analyseCase (run:
-// every stage, through runCase; check: the forward stage).
+// every stage, through runCase; check: the forward stage). The program links the core only,
+// never Qt, so that it starts in a few milliseconds (a batch of 10,000 cases spends its time
+// computing, not loading libraries); `report`, which needs Qt, is the separate program
+// trajecta-report, to which this one hands over (reporthandover.h).
 #include "analysis/caseanalysis.h"
 #include "arguments.h"
 #include "casefile/casefile.h"
+#include "exercisecommand.h"
 #include "output/caserunner.h"
 #include "output/diagnostictext.h"
 #include "output/edrmapcsv.h"
-#ifdef TRAJECTA_WITH_REPORTS
-#include "reportcommand.h"
-#endif
+#include "output/finiteguard.h"
+#include "reporthandover.h"
+#include "units/atomicfile.h"
+#include "usage.h"
 
-#include <cstdio>
 #include <exception>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <unistd.h>
+
 namespace core = trajecta::core;
 
 namespace {
-
-const char* const kUsage = R"(Usage:
-  trajecta-cli run CASE [--units imperial|metric|si] [--samples N] [--seed S]
-      Compute every analysis in CASE (a .trajecta.json file) and print one JSON document.
-      --units    unit system of the output (default: the case's "units")
-      --samples  Monte Carlo samples for uncertain inputs (default 10000)
-      --seed     Monte Carlo seed (default 1); the same case and seed give the same output
-  trajecta-cli map CASE -o FILE.csv [--recorder NAME | --preset NAME] [--nx N] [--ny M]
-                   [--modification none|threshold-offset|corridor-upper|longitudinal-only]
-                   [--corrections] [--units imperial|metric|si]
-      Write the EDR correction map of CASE as CSV: |dv_cg estimate| at every candidate
-      recorder position of a grid over the vehicle's outline (default 400 x 160), with the
-      R0 line, R0 point and zero box in its '#' header. The scenario is the named recorder's
-      corrected delta-V (default: the first recorder), or a preset: iptm-test3, pdof-90,
-      pdof-135, pdof-45. The recorder model defaults to threshold-offset without corrections.
-  trajecta-cli check CASE
-      List every problem in CASE; exit 0 when there is none.
-  trajecta-cli report CASE -o FILE.pdf [--units imperial|metric|si] [--samples N]
-                     [--seed S] [--paper a4|letter]
-      Render the report the GUI prints as a vector PDF, without a display (needs a
-      build with the GUI). Written under a temporary name: a failure leaves no file.
-  trajecta-cli --help | --version
-
-Exit status: 0 ok; 2 unreadable or invalid case file or bad arguments (the message names
-the file, the JSON location and what is expected; nothing is printed on stdout);
-3 physically impossible inputs in an analysis (the reason is printed on stderr and in the
-output's warnings; the other analyses are still computed).
-)";
 
 using trajecta::cli::ArgumentCursor;
 using trajecta::cli::parseRunOption;
 using trajecta::cli::parseWholeNumber;
 using trajecta::cli::UsageError;
 
+// The commands with their usage, in the order `--help` lists them.
+struct Command {
+    std::string_view name, usage;
+};
+constexpr Command kCommands[] = {
+    {"run", trajecta::cli::kRunUsage},           {"map", trajecta::cli::kMapUsage},
+    {"check", trajecta::cli::kCheckUsage},       {"report", trajecta::cli::kReportUsage},
+    {"exercise", trajecta::cli::kExerciseUsage}, {"help", trajecta::cli::kHelpUsage}};
+
+const Command* findCommand(std::string_view name)
+{
+    for (const Command& c : kCommands)
+        if (c.name == name)
+            return &c;
+    return nullptr;
+}
+
+// Everything on stdout goes through here: a write error (a full disk behind a redirection,
+// /dev/full, a closed pipe) is an error of the command, not a silent exit 0.
+void printOut(std::string_view text)
+{
+    core::writeAll(STDOUT_FILENO, text, "standard output");
+}
+
+// `output` is "-" (or not given, for run): stdout; otherwise the file, written atomically.
+void writeOutput(const std::string& output, std::string_view text)
+{
+    if (output.empty() || output == "-")
+        printOut(text);
+    else
+        core::writeFileAtomically(output, text);
+}
+
+[[noreturn]] void throwUnknownCommand(const std::string& name)
+{
+    std::vector<std::string> names;
+    for (const Command& c : kCommands)
+        names.emplace_back(c.name);
+    names.insert(names.end(), {"--help", "--version"});
+    std::string msg = "unknown command '" + name + "'";
+    const std::string near = core::nearestName(name, names);
+    msg += near.empty() ? "; expected run, check, map, report, exercise, help, --help or --version"
+                        : "; did you mean '" + near + "'?";
+    throw UsageError{msg};
+}
+
+std::string allUsage()
+{
+    std::string text = "Usage:\n";
+    for (const Command& c : kCommands)
+        text += c.usage;
+    text += "  trajecta-cli --help | --version\n\n";
+    text += trajecta::cli::kConventions;
+    return text;
+}
+
+std::string commandUsage(const Command& c)
+{
+    return "Usage:\n" + std::string(c.usage) + "\n" + std::string(trajecta::cli::kConventions);
+}
+
+// `help [COMMAND]`.
+int helpCommand(const std::vector<std::string>& args)
+{
+    if (args.size() > 2)
+        throw UsageError{"help: expected at most one command, got " +
+                         std::to_string(args.size() - 1)};
+    if (args.size() == 1) {
+        printOut(allUsage());
+        return core::kExitOk;
+    }
+    const Command* c = findCommand(args[1] == "--help" || args[1] == "-h" ? "help" : args[1]);
+    if (!c)
+        throwUnknownCommand(args[1]);
+    printOut(commandUsage(*c));
+    return core::kExitOk;
+}
+
 struct Arguments {
     std::string command;
     std::string casePath;
+    std::string output; ///< run's -o; empty or "-": stdout
     core::RunOptions options;
 };
 
 Arguments parseArguments(const std::vector<std::string>& args)
 {
     Arguments a;
-    if (args.empty())
-        throw UsageError{"no command given; expected run, check, map, --help or --version"};
     a.command = args[0];
-    const std::vector<std::string> commands{"run", "check", "map", "report", "--help", "--version"};
-    if (a.command != "run" && a.command != "check") {
-        std::string msg = "unknown command '" + a.command + "'";
-        const std::string near = core::nearestName(a.command, commands);
-        msg += near.empty() ? "; expected run, check, map, report, --help or --version"
-                            : "; did you mean '" + near + "'?";
-        throw UsageError{msg};
-    }
     const bool isRun = a.command == "run";
     for (ArgumentCursor c(args, 1); c.next();) {
         const std::string& arg = c.arg();
         if (isRun && parseRunOption(c, a.options)) {
             continue;
+        } else if (isRun && (c.is("-o") || c.is("--output"))) {
+            a.output = c.value();
         } else if (c.isOption()) {
             trajecta::cli::throwUnknownOption(
                 arg, a.command,
-                isRun ? std::vector<std::string>{"--units", "--samples", "--seed"}
+                isRun ? std::vector<std::string>{"-o", "--output", "--units", "--samples", "--seed",
+                                                 "--threads"}
                       : std::vector<std::string>{},
-                "; expected --units, --samples or --seed");
+                isRun ? "; expected -o, --units, --samples, --seed or --threads"
+                      : "; check takes only the case file");
         } else {
             trajecta::cli::takeCasePath(a.casePath, arg);
         }
@@ -115,29 +164,29 @@ MapArguments parseMapArguments(const std::vector<std::string>& args)
     for (ArgumentCursor c(args, 1); c.next();) {
         const std::string& arg = c.arg();
         auto value = [&c] { return c.value(); };
-        if (arg == "-o" || arg == "--output") {
+        if (c.is("-o") || c.is("--output")) {
             a.output = value();
-        } else if (arg == "--recorder") {
+        } else if (c.is("--recorder")) {
             a.request.recorder = value();
-        } else if (arg == "--preset") {
+        } else if (c.is("--preset")) {
             a.request.preset = value();
-        } else if (arg == "--nx") {
+        } else if (c.is("--nx")) {
             a.request.nx = parseWholeNumber<int>(value(), "--nx");
-        } else if (arg == "--ny") {
+        } else if (c.is("--ny")) {
             a.request.ny = parseWholeNumber<int>(value(), "--ny");
-        } else if (arg == "--modification") {
+        } else if (c.is("--modification")) {
             const std::string v = value();
             a.request.modification = core::parseEdrMapModification(v);
             if (!a.request.modification)
                 throw UsageError{"--modification: unknown '" + v +
                                  "'; expected none, threshold-offset, corridor-upper or "
                                  "longitudinal-only"};
-        } else if (arg == "--corrections") {
+        } else if (c.is("--corrections")) {
             a.request.corrections = true;
-        } else if (arg == "--units") {
+        } else if (c.is("--units")) {
             a.units = trajecta::cli::parseUnitsOption(value());
         } else if (c.isOption()) {
-            trajecta::cli::throwUnknownOption(arg, "map", options, "; see trajecta-cli --help");
+            trajecta::cli::throwUnknownOption(arg, "map", options, "; see trajecta-cli help map");
         } else {
             trajecta::cli::takeCasePath(a.casePath, arg);
         }
@@ -145,7 +194,7 @@ MapArguments parseMapArguments(const std::vector<std::string>& args)
     if (a.casePath.empty())
         throw UsageError{"map: no case file given; expected map CASE.trajecta.json -o FILE.csv"};
     if (a.output.empty())
-        throw UsageError{"map: no output file given; expected -o FILE.csv"};
+        throw UsageError{"map: no output file given; expected -o FILE.csv (or -o - for stdout)"};
     return a;
 }
 
@@ -156,6 +205,8 @@ int mapCommand(const MapArguments& a)
         std::cerr << a.casePath << ": /edr: missing; a map needs an EDR analysis\n";
         return core::kExitBadInput;
     }
+    if (a.output != "-")
+        core::checkWritableFolder(a.output);
     std::string csv;
     try {
         csv = core::edrCaseMapCsv(*c.edr, a.request, a.units.value_or(c.units));
@@ -163,39 +214,22 @@ int mapCommand(const MapArguments& a)
         std::cerr << a.casePath << ": " << err.what() << '\n';
         return err.impossible() ? core::kExitImpossible : core::kExitBadInput;
     }
-    // Written next to the target and renamed, so a failed write leaves no partial file.
-    const std::filesystem::path out(a.output);
-    std::filesystem::path tmp = out;
-    tmp += ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        f << csv;
-        if (!f) {
-            std::cerr << "trajecta-cli: cannot write '" << a.output << "'\n";
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            return core::kExitBadInput;
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, out, ec);
-    if (ec) {
-        std::cerr << "trajecta-cli: cannot write '" << a.output << "': " << ec.message() << '\n';
-        std::filesystem::remove(tmp, ec);
-        return core::kExitBadInput;
-    }
+    core::requireFiniteCsv(csv);
+    writeOutput(a.output, csv);
     return core::kExitOk;
 }
 
 int runCommand(const Arguments& a)
 {
     const core::Case c = core::readCaseFile(a.casePath);
+    if (!a.output.empty() && a.output != "-")
+        core::checkWritableFolder(a.output);
     const core::RunResult r = core::runCase(c, a.options);
-    // Print everything in one go: an error below cannot leave partial output.
-    const std::string text = core::formatRunDocument(r.document);
     for (const auto& e : r.errors)
         std::cerr << a.casePath << ": " << e << '\n';
-    std::cout << text << std::flush;
+    // Formatted (and guarded) before anything is written: an error cannot leave part of it.
+    const std::string text = core::formatRunDocument(r.document);
+    writeOutput(a.output, text);
     return r.exitStatus;
 }
 
@@ -212,42 +246,62 @@ int checkCommand(const Arguments& a)
         std::cerr << a.casePath << ": " << e << '\n';
     if (!errors.empty())
         return core::kExitImpossible;
-    std::cout << a.casePath << ": no problems found\n";
+    printOut(a.casePath + ": no problems found\n");
     return core::kExitOk;
+}
+
+int dispatch(const std::vector<std::string>& args)
+{
+    if (args.empty())
+        throw UsageError{"no command given; expected run, check, map, report, help, --help or "
+                         "--version"};
+    const std::string& name = args[0];
+    if (name == "--help" || name == "-h") {
+        printOut(allUsage());
+        return core::kExitOk;
+    }
+    if (name == "--version") {
+        printOut("trajecta-cli " TRAJECTA_VERSION " (case format " +
+                 std::to_string(core::kCaseFormatVersion) + ")\n");
+        return core::kExitOk;
+    }
+    if (name == "help")
+        return helpCommand(args);
+    const Command* command = findCommand(name);
+    if (!command)
+        throwUnknownCommand(name);
+    if (trajecta::cli::asksForHelp(args, 1)) {
+        printOut(commandUsage(*command));
+        return core::kExitOk;
+    }
+    if (name == "report")
+        return trajecta::cli::handOverToReport(
+            std::vector<std::string>(args.begin() + 1, args.end()));
+    if (name == "map")
+        return mapCommand(parseMapArguments(args));
+    if (name == "exercise")
+        return exerciseCommand(std::vector<std::string>(args.begin() + 1, args.end()));
+    const Arguments a = parseArguments(args);
+    return a.command == "run" ? runCommand(a) : checkCommand(a);
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-    std::vector<std::string> args(argv + 1, argv + argc);
-    if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
-        std::cout << kUsage;
-        return core::kExitOk;
-    }
-    if (args.size() == 1 && args[0] == "--version") {
-        std::cout << "trajecta-cli " TRAJECTA_VERSION " (case format " << core::kCaseFormatVersion
-                  << ")\n";
-        return core::kExitOk;
-    }
-    if (!args.empty() && args[0] == "report") {
-#ifdef TRAJECTA_WITH_REPORTS
-        return reportCommand(argv[0], std::vector<std::string>(args.begin() + 1, args.end()));
-#else
-        std::cerr << "trajecta-cli: this trajecta-cli was built without reports "
-                     "(TRAJECTA_BUILD_GUI=OFF)\n";
-        return core::kExitBadInput;
-#endif
-    }
+    const std::vector<std::string> args(argv + 1, argv + argc);
     try {
-        if (!args.empty() && args[0] == "map")
-            return mapCommand(parseMapArguments(args));
-        const Arguments a = parseArguments(args);
-        return a.command == "run" ? runCommand(a) : checkCommand(a);
+        return dispatch(args);
     } catch (const UsageError& e) {
         return trajecta::cli::reportBadInput(e);
     } catch (const core::CaseFileError& e) {
         return trajecta::cli::reportBadInput(e);
+    } catch (const core::FileWriteError& e) {
+        std::cerr << "trajecta-cli: " << e.what() << '\n';
+        return core::kExitBadInput;
+    } catch (const core::NonFiniteOutputError& e) {
+        std::cerr << "trajecta-cli: internal error: " << e.what() << '\n';
+        return core::kExitImpossible;
     } catch (const std::exception& e) {
         std::cerr << "trajecta-cli: internal error: " << e.what() << '\n';
         return 1;

@@ -2,6 +2,7 @@
 trajecta_core_library(trajecta_output
   runoptions.h
   json.h json.cpp
+  finiteguard.h finiteguard.cpp
   diagnostictext.h diagnostictext.cpp
   pedestrianjson.h pedestrianjson.cpp
   pedestrianreconstruction.h pedestrianreconstruction.cpp

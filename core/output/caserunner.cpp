@@ -2,6 +2,7 @@
 
 #include "output/diagnostictext.h"
 #include "output/edrjson.h"
+#include "output/finiteguard.h"
 #include "output/pedestrianjson.h"
 
 namespace trajecta::core {
@@ -12,6 +13,7 @@ AnalysisOptions analysisOptions(const RunOptions& options, AnalysisStages stages
     o.stages = stages;
     o.samples = options.samples;
     o.seed = options.seed;
+    o.threads = options.threads;
     return o;
 }
 
@@ -38,6 +40,21 @@ RunResult runCase(const Case& c, const RunOptions& options)
     r.document = runDocument(c, analysis, units);
     r.errors = errorLines(analysis.diagnostics, units);
     r.exitStatus = analysis.exitStatus();
+    // The output guard: a NaN or infinity that a model path let through is taken out and is
+    // an internal error, in the document and on stderr, never a number or a null.
+    const std::vector<std::string> removed = removeNonFinite(r.document);
+    if (!removed.empty()) {
+        nlohmann::ordered_json lines = nlohmann::ordered_json::array();
+        for (const std::string& at : removed) {
+            const std::string line =
+                at + ": internal error: the value is not a finite number and is left "
+                     "out; please report this case to the Trajecta developers";
+            lines.push_back(line);
+            r.errors.push_back(line);
+        }
+        r.document["internal_errors"] = lines;
+        r.exitStatus = kExitImpossible;
+    }
     return r;
 }
 
@@ -49,6 +66,7 @@ std::vector<std::string> caseModelErrors(const Case& c)
 
 std::string formatRunDocument(const nlohmann::ordered_json& document)
 {
+    requireFiniteOutput(document);
     return document.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 

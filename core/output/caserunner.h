@@ -36,6 +36,9 @@ nlohmann::ordered_json runDocument(const Case& c, const CaseAnalysis& analysis, 
 /// in the options' units, else the case's. An impossible analysis is reported in its own
 /// warnings and in `errors`, with exit status kExitImpossible; the other analyses are still
 /// computed.
+/// The output guard runs last (output/finiteguard.h, removeNonFinite): a value that is not
+/// finite is left out, listed in the document's "internal_errors" and in `errors`, and the
+/// exit status is kExitImpossible.
 RunResult runCase(const Case& c, const RunOptions& options);
 
 /// What `trajecta-cli check` reports beyond the file's own problems: the Error diagnostics
@@ -45,7 +48,8 @@ RunResult runCase(const Case& c, const RunOptions& options);
 /// `run` makes, without the fit, the solve or the Monte Carlo.
 std::vector<std::string> caseModelErrors(const Case& c);
 
-/// Pretty-printed document with a final newline, as `run` prints it.
+/// Pretty-printed document with a final newline, as `run` prints it. Throws
+/// NonFiniteOutputError (output/finiteguard.h) instead of writing a NaN or an infinity.
 std::string formatRunDocument(const nlohmann::ordered_json& document);
 
 } // namespace trajecta::core

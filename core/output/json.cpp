@@ -19,6 +19,11 @@ double roundForOutput(double value)
 
 nlohmann::ordered_json outputNumber(double value)
 {
+    return std::isfinite(value) ? roundForOutput(value) : value;
+}
+
+nlohmann::ordered_json undeterminedOrNumber(double value)
+{
     if (!std::isfinite(value))
         return nullptr;
     return roundForOutput(value);

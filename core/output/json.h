@@ -15,8 +15,17 @@ namespace trajecta::core {
 /// back reads as written (7 ft, not 6.999999999999999 ft). Locale-independent.
 double roundForOutput(double value);
 
-/// A rounded number; NaN and infinities become null.
+/// A rounded number. A NaN or an infinity is kept as it is, never turned into null: the output
+/// guard (output/finiteguard.h) then refuses the whole document, because a non-finite result
+/// is a model path that failed to check its domain.
 nlohmann::ordered_json outputNumber(double value);
+
+/// `value` rounded, or null when it is not finite: only for the outputs that the format
+/// defines as possibly undetermined (a fit parameter's std_error, the correlation of
+/// parameters the data do not fix, the condition number of a singular fit), each explained
+/// by a note beside it
+/// (docs/case-file-and-cli.md). Every other number goes through outputNumber.
+nlohmann::ordered_json undeterminedOrNumber(double value);
 
 /// `{"value": x, "unit": u}` with x the SI value `si` expressed in `unit`.
 nlohmann::ordered_json quantityJson(double si, const std::string& unit);

@@ -87,9 +87,16 @@ ordered_json parameterJson(const FitParameterResult& p, UnitSystem units)
         o["road"] = quantityJson(p.value, p.dimension, units, SpeedStyle::Road);
     o["lo"] = plain(p.lo, p.dimension, units);
     o["hi"] = plain(p.hi, p.dimension, units);
-    o["profile"] = ordered_json::array(
-        {plain(p.profileLo, p.dimension, units), plain(p.profileHi, p.dimension, units)});
-    o["std_error"] = plain(p.stdError, p.dimension, units);
+    // A parameter the data do not determine (its note says why) may have no profile range.
+    auto profileEnd = [&](double si) {
+        return p.determined || std::isfinite(si) ? plain(si, p.dimension, units)
+                                                 : undeterminedOrNumber(si);
+    };
+    o["profile"] = ordered_json::array({profileEnd(p.profileLo), profileEnd(p.profileHi)});
+    // Undetermined (null) when the data fix only a combination of parameters: the
+    // determination note says so.
+    o["std_error"] = std::isfinite(p.stdError) ? plain(p.stdError, p.dimension, units)
+                                               : undeterminedOrNumber(p.stdError);
     o["determined"] = p.determined;
     o["at_bound"] = p.atBound;
     if (p.determination)
@@ -130,11 +137,12 @@ ordered_json determinationJson(const PedestrianFitResult& r)
         for (std::size_t i = 0; i < n; ++i) {
             ordered_json row = ordered_json::array();
             for (std::size_t k = 0; k < n; ++k)
-                row.push_back(number(r.correlation[i * n + k]));
+                row.push_back(undeterminedOrNumber(r.correlation[i * n + k]));
             corr.push_back(row);
         }
     det["correlation"] = corr;
-    det["condition_number"] = number(r.conditionNumber);
+    // Infinite when J^T J is singular (a rank-deficient fit, which a note explains).
+    det["condition_number"] = undeterminedOrNumber(r.conditionNumber);
     return det;
 }
 

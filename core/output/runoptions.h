@@ -20,6 +20,9 @@ struct RunOptions {
     std::optional<std::size_t> samples;
     /// Monte Carlo seed (`--seed`), likewise; same seed, same output.
     std::optional<std::uint64_t> seed;
+    /// Monte Carlo threads (`--threads`); 0, the default: one per processor. The output is
+    /// the same whatever the count (the samples are drawn per chunk, not per thread).
+    unsigned threads = 0;
 
     static constexpr std::size_t kDefaultSamples = 10000;
     static constexpr std::uint64_t kDefaultSeed = 1;

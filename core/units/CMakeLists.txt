@@ -2,4 +2,5 @@
 trajecta_core_library(trajecta_units
   units.h units.cpp
   quantity.h quantity.cpp
-  regularfile.h regularfile.cpp)
+  regularfile.h regularfile.cpp
+  atomicfile.h atomicfile.cpp)

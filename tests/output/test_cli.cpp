@@ -1,15 +1,22 @@
 // trajecta-cli as users run it (docs/case-file-and-cli.md, "Command line"): the published S8, M6
 // and S2a outputs from `run`, unit systems, one test per error class (exit 2, the JSON
-// location on stderr, nothing on stdout), exit 3 for an impossible case, determinism.
+// location on stderr, nothing on stdout), exit 3 for an impossible case, determinism (runs and
+// thread counts); the conventions (help COMMAND, COMMAND --help, "--", "-o -", write errors
+// on stdout and on a full disk that keep the previous file) and the start-up without Qt.
 #include "clirunner.h"
 #include "units/units.h"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include <nlohmann/json.hpp>
 
 #include <map>
+
+#include <csignal>
+#include <sys/resource.h>
 
 using nlohmann::json;
 using trajecta::core::fromSI;
@@ -63,6 +70,19 @@ private slots:
     void checkListsEveryProblem();
     void checkGoodFile();
     void helpAndVersion();
+    void commandHelp_data();
+    void commandHelp();
+    void doubleDashEndsOptions();
+    void dashIsStandardOutput();
+    void outputFileIsTheDocument();
+    void writeErrorOnStandardOutput_data();
+    void writeErrorOnStandardOutput();
+    void fullDiskKeepsPreviousFile_data();
+    void fullDiskKeepsPreviousFile();
+    void sameBytesWhateverThreads_data();
+    void sameBytesWhateverThreads();
+    void linksNoQt();
+    void reportWithoutTrajectaReport();
 
 private:
     std::map<QString, json> m_outputs; ///< "pedestrian.outputs" of each example, imperial
@@ -357,6 +377,263 @@ void TestCli::helpAndVersion()
     r = runCli({"--version"});
     QCOMPARE(r.exitCode, 0);
     QVERIFY(QString::fromUtf8(r.out).startsWith("trajecta-cli " TRAJECTA_VERSION));
+}
+
+void TestCli::commandHelp_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("usage"); // in the output
+    QTest::addColumn<QString>("other"); // another command's usage, not in it
+    QTest::newRow("help run") << QStringList{"help", "run"} << "run CASE"
+                              << "map CASE";
+    QTest::newRow("run --help") << QStringList{"run", "--help"} << "run CASE"
+                                << "map CASE";
+    QTest::newRow("run CASE -h") << QStringList{"run", example("arc-csi-2017-s8.trajecta.json"),
+                                                "-h"}
+                                 << "--samples"
+                                 << "check CASE";
+    QTest::newRow("help map") << QStringList{"help", "map"} << "--modification"
+                              << "run CASE";
+    QTest::newRow("map --help") << QStringList{"map", "--help"} << "--preset"
+                                << "check CASE";
+    QTest::newRow("check --help") << QStringList{"check", "--help"} << "check CASE"
+                                  << "--seed";
+    // The report's usage comes from trajecta-cli itself: it needs no trajecta-report.
+    QTest::newRow("help report") << QStringList{"help", "report"} << "--paper"
+                                 << "run CASE";
+    QTest::newRow("report --help") << QStringList{"report", "--help"} << "--paper"
+                                   << "map CASE";
+    QTest::newRow("help") << QStringList{"help"} << "map CASE"
+                          << "";
+    QTest::newRow("help help") << QStringList{"help", "help"} << "help [COMMAND]"
+                               << "run CASE";
+}
+
+void TestCli::commandHelp()
+{
+    QFETCH(QStringList, args);
+    QFETCH(QString, usage);
+    QFETCH(QString, other);
+    const CliRun r = runCli(args);
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(r.err.isEmpty());
+    const QString out = QString::fromUtf8(r.out);
+    QVERIFY2(out.contains(usage), qPrintable(out));
+    QVERIFY2(other.isEmpty() || !out.contains(other), qPrintable(out));
+    QVERIFY2(out.contains("Exit status"), qPrintable(out));
+    // An unknown command after help is a usage error naming the nearest one.
+    const CliRun bad = runCli({"help", "rnu"});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY(bad.out.isEmpty());
+    QVERIFY2(QString::fromUtf8(bad.err).contains("did you mean 'run'"), bad.err.constData());
+}
+
+void TestCli::doubleDashEndsOptions()
+{
+    // A case file whose name starts with '-': an option before "--", the case after it.
+    QFile::remove(m_dir.filePath("-s8.trajecta.json"));
+    QVERIFY(
+        QFile::copy(example("arc-csi-2017-s8.trajecta.json"), m_dir.filePath("-s8.trajecta.json")));
+    trajecta::testing::CliSetup inDir;
+    inDir.workingDirectory = m_dir.path();
+    const auto env = QProcessEnvironment::systemEnvironment();
+    const CliRun asOption = runCli({"run", "-s8.trajecta.json"}, env, inDir);
+    QCOMPARE(asOption.exitCode, 2);
+    QVERIFY2(QString::fromUtf8(asOption.err).contains("unknown option '-s8.trajecta.json'"),
+             asOption.err.constData());
+    const CliRun r = runCli({"run", "--samples", "300", "--", "-s8.trajecta.json"}, env, inDir);
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const CliRun direct =
+        runCli({"run", example("arc-csi-2017-s8.trajecta.json"), "--samples", "300"});
+    QCOMPARE(r.out, direct.out);
+    QCOMPARE(runCli({"check", "--", "-s8.trajecta.json"}, env, inDir).exitCode, 0);
+    // After "--" an option name is a file name, and --help is no longer help.
+    const CliRun late = runCli({"run", "--", "--help"}, env, inDir);
+    QCOMPARE(late.exitCode, 2);
+    QVERIFY2(QString::fromUtf8(late.err).contains("--help"), late.err.constData());
+}
+
+void TestCli::dashIsStandardOutput()
+{
+    trajecta::testing::CliSetup inDir;
+    inDir.workingDirectory = m_dir.path();
+    const auto env = QProcessEnvironment::systemEnvironment();
+    QFile::remove(m_dir.filePath("-"));
+    const QString iptm = example("iptm2018-test3.trajecta.json");
+    const CliRun map = runCli({"map", iptm, "-o", "-", "--nx", "8", "--ny", "4"}, env, inDir);
+    QVERIFY2(map.exitCode == 0, map.err.constData());
+    QVERIFY2(map.out.startsWith("# "), map.out.constData());
+    QVERIFY(map.out.count('\n') > 4);
+    const CliRun run = runCli({"run", iptm, "-o", "-", "--samples", "500"}, env, inDir);
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    QCOMPARE(run.out, runCli({"run", iptm, "--samples", "500"}).out);
+    QVERIFY2(!QFile::exists(m_dir.filePath("-")), "a file named '-' was written");
+}
+
+void TestCli::outputFileIsTheDocument()
+{
+    const QString s8 = example("arc-csi-2017-s8.trajecta.json");
+    const QString path = m_dir.filePath("s8-run.json");
+    const CliRun r = runCli({"run", s8, "-o", path, "--samples", "400"});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY(r.out.isEmpty());
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), runCli({"run", s8, "--samples", "400"}).out);
+    // Permissions of a new file as any program's (0666 less the umask), not the temporary
+    // file's 0600; no temporary file left beside it.
+    QVERIFY(QFileInfo(path).permissions() & QFileDevice::ReadOther);
+    QCOMPARE(QDir(m_dir.path()).entryList({".s8-run.json*"}, QDir::Files | QDir::Hidden).size(), 0);
+    // An output folder that does not exist: exit 2 before the analysis, nothing written.
+    const CliRun nowhere = runCli({"run", s8, "-o", m_dir.filePath("absent/out.json")});
+    QCOMPARE(nowhere.exitCode, 2);
+    QVERIFY2(QString::fromUtf8(nowhere.err).contains("absent/out.json: cannot write"),
+             nowhere.err.constData());
+}
+
+void TestCli::writeErrorOnStandardOutput_data()
+{
+    QTest::addColumn<QStringList>("args");
+    const QString s8 = example("arc-csi-2017-s8.trajecta.json");
+    QTest::newRow("run") << QStringList{"run", s8, "--samples", "200"};
+    QTest::newRow("run -o -") << QStringList{"run", s8, "--samples", "200", "-o", "-"};
+    QTest::newRow("check") << QStringList{"check", s8};
+    QTest::newRow("map -o -") << QStringList{
+        "map", example("iptm2018-test3.trajecta.json"), "-o", "-", "--nx", "8", "--ny", "4"};
+    QTest::newRow("--version") << QStringList{"--version"};
+    QTest::newRow("--help") << QStringList{"--help"};
+    QTest::newRow("help run") << QStringList{"help", "run"};
+}
+
+void TestCli::writeErrorOnStandardOutput()
+{
+    QFETCH(QStringList, args);
+    if (!QFileInfo::exists("/dev/full"))
+        QSKIP("no /dev/full");
+    trajecta::testing::CliSetup full;
+    full.standardOutputFile = QStringLiteral("/dev/full");
+    const CliRun r = runCli(args, QProcessEnvironment::systemEnvironment(), full);
+    QVERIFY2(r.exitCode != 0 && r.exitCode != -1, qPrintable(QString::number(r.exitCode)));
+    const QString err = QString::fromUtf8(r.err);
+    QVERIFY2(err.contains("standard output: cannot write: No space left on device"),
+             qPrintable(err));
+}
+
+void TestCli::fullDiskKeepsPreviousFile_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("output");
+    const QString iptm = example("iptm2018-test3.trajecta.json");
+    QTest::newRow("run -o") << QStringList{"run", iptm, "--samples", "300", "-o"} << "full.json";
+    QTest::newRow("map -o") << QStringList{"map", iptm, "--nx", "60", "--ny", "24", "-o"}
+                            << "full.csv";
+    // trajecta-report, when this build has it (the GUI's): the hand-over keeps the exit code.
+    if (QFileInfo::exists(
+            QFileInfo(QStringLiteral(TRAJECTA_CLI_PATH)).dir().filePath("trajecta-report")))
+        QTest::newRow("report -o")
+            << QStringList{"report", example("arc-csi-2017-s8.trajecta.json"), "--samples", "200",
+                           "-o"}
+            << "full.pdf";
+}
+
+void TestCli::fullDiskKeepsPreviousFile()
+{
+    QFETCH(QStringList, args);
+    QFETCH(QString, output);
+    // A full disk without mounting one: a file-size limit of 2 kB (RLIMIT_FSIZE, with SIGXFSZ
+    // ignored, so that the write fails with EFBIG as it fails with ENOSPC on a full disk).
+    // Every output of these runs is larger.
+    const QString path = m_dir.filePath(output);
+    const QByteArray previous = "the previous file, which must survive\n";
+    {
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(previous);
+    }
+    trajecta::testing::CliSetup limited;
+    limited.childModifier = [] {
+        const rlimit limit{2048, 2048};
+        ::setrlimit(RLIMIT_FSIZE, &limit);
+        std::signal(SIGXFSZ, SIG_IGN);
+    };
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("QT_QPA_PLATFORM", "offscreen");
+    const CliRun r = runCli(args << path, env, limited);
+    QCOMPARE(r.exitCode, 2);
+    const QString err = QString::fromUtf8(r.err);
+    QVERIFY2(err.contains("cannot write") && err.contains("File too large"), qPrintable(err));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), previous);
+    const QStringList left =
+        QDir(m_dir.path()).entryList({"." + output + "*"}, QDir::Files | QDir::Hidden);
+    QVERIFY2(left.isEmpty(), qPrintable(left.join(' ')));
+    // Without the limit the same command replaces the file.
+    const CliRun ok = runCli(args, env);
+    QVERIFY2(ok.exitCode == 0, ok.err.constData());
+    QVERIFY(QFileInfo(path).size() > 2048);
+}
+
+void TestCli::sameBytesWhateverThreads_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("samples");
+    // The EDR Monte Carlo of four recorders, and the pedestrian one over S8's uncertain h,
+    // theta, mu and fp.
+    QTest::newRow("IPTM") << "iptm2018-test3.trajecta.json"
+                          << "20000";
+    QTest::newRow("S8") << "arc-csi-2017-s8.trajecta.json"
+                        << "3000";
+}
+
+void TestCli::sameBytesWhateverThreads()
+{
+    QFETCH(QString, file);
+    QFETCH(QString, samples);
+    const QStringList args{"run",  example(file.toUtf8().constData()), "--seed", "7", "--samples",
+                           samples};
+    const CliRun one = runCli(QStringList(args) << "--threads"
+                                                << "1");
+    const CliRun four = runCli(QStringList(args) << "--threads"
+                                                 << "4");
+    QVERIFY2(one.exitCode == 0, one.err.constData());
+    QCOMPARE(four.exitCode, 0);
+    QVERIFY(one.out.contains("\"montecarlo\"") || one.out.contains("\"uncertainty\""));
+    QCOMPARE(one.out, four.out);
+    QCOMPARE(one.out, runCli(args).out);
+    QCOMPARE(runCli({"run", example(file.toUtf8().constData()), "--threads", "0"}).exitCode, 2);
+}
+
+void TestCli::linksNoQt()
+{
+    // run, check and map start without the GUI stack: no Qt library, not even indirectly.
+    QProcess ldd;
+    ldd.start("ldd", {QStringLiteral(TRAJECTA_CLI_PATH)});
+    if (!ldd.waitForFinished(30000) || ldd.exitCode() != 0)
+        QSKIP("ldd is not available");
+    const QString libs = QString::fromUtf8(ldd.readAllStandardOutput());
+    QVERIFY2(libs.contains("libc.so"), qPrintable(libs));
+    QVERIFY2(!libs.contains("libQt"), qPrintable(libs));
+}
+
+void TestCli::reportWithoutTrajectaReport()
+{
+    // A trajecta-cli without trajecta-report next to it (the trajecta-cli package alone).
+    if (QFileInfo::exists("/usr/bin/trajecta-report") ||
+        QFileInfo::exists("/usr/local/bin/trajecta-report"))
+        QSKIP("a trajecta-report is installed on this machine");
+    const QString alone = m_dir.filePath("alone/trajecta-cli");
+    QVERIFY(QDir(m_dir.path()).mkpath("alone"));
+    QFile::remove(alone);
+    QVERIFY(QFile::copy(QStringLiteral(TRAJECTA_CLI_PATH), alone));
+    QProcess p;
+    p.start(alone, {"report", example("arc-csi-2017-s8.trajecta.json"), "-o",
+                    m_dir.filePath("alone/s8.pdf")});
+    QVERIFY(p.waitForFinished(30000));
+    QCOMPARE(p.exitCode(), 1);
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    QVERIFY2(err.contains("trajecta-cli report needs the trajecta package"), qPrintable(err));
+    QVERIFY(!QFile::exists(m_dir.filePath("alone/s8.pdf")));
 }
 
 QTEST_GUILESS_MAIN(TestCli)

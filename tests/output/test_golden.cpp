@@ -4,9 +4,15 @@
 // (and an absolute 1e-12 around zero), so that a change of the last printed digit by a
 // compiler's floating-point contraction does not fail, but any real change does.
 //
+// The output guard (output/finiteguard.h) is tested here too: it refuses a NaN or an
+// infinity with its JSON location, counts it, and never fires on the bundled examples.
+//
 // To accept a deliberate change, run the test with TRAJECTA_UPDATE_GOLDEN=1: it rewrites
 // tests/golden/ from the current trajecta-cli (see tests/README.md, "Golden outputs").
+#include "casefile/casefile.h"
 #include "clirunner.h"
+#include "output/caserunner.h"
+#include "output/finiteguard.h"
 
 #include <nlohmann/json.hpp>
 
@@ -14,7 +20,9 @@
 #include <QFile>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 using trajecta::testing::runCli;
@@ -97,6 +105,8 @@ private slots:
     void runMatchesGolden_data();
     void runMatchesGolden();
     void differenceFinderSeesChanges();
+    void guardNeverFiresOnExamples();
+    void guardRefusesNonFinite();
 };
 
 void TestGolden::everyExampleHasAGolden()
@@ -167,6 +177,70 @@ void TestGolden::differenceFinderSeesChanges()
     ordered_json missing = base;
     missing.erase("c");
     QVERIFY(!firstDifference(base, missing, "").empty());
+}
+
+void TestGolden::guardNeverFiresOnExamples()
+{
+    // In this process, as `run` does it: every example's document passes the guard, and the
+    // counter stays at zero (a model path that let a NaN through would make it fire).
+    const std::size_t before = trajecta::core::nonFiniteOutputCount();
+    for (const QString& name : examples()) {
+        const std::string path = TRAJECTA_EXAMPLES_DIR "/" + name.toStdString() + ".trajecta.json";
+        trajecta::core::RunOptions options;
+        options.samples = 2000;
+        const auto r = trajecta::core::runCase(trajecta::core::readCaseFile(path), options);
+        const std::string text = trajecta::core::formatRunDocument(r.document);
+        QVERIFY2(!text.empty(), qPrintable(name));
+    }
+    QCOMPARE(trajecta::core::nonFiniteOutputCount(), before);
+}
+
+void TestGolden::guardRefusesNonFinite()
+{
+    using trajecta::core::NonFiniteOutputError;
+    const std::size_t before = trajecta::core::nonFiniteOutputCount();
+    ordered_json doc = ordered_json::parse(
+        R"({"edr": {"recorders": [{"name": "A"}, {"name": "C", "pdof/min": [1.0, 2.0]}]},
+            "std_error": null})");
+    QVERIFY(trajecta::core::formatRunDocument(doc).find("null") != std::string::npos);
+    doc["edr"]["recorders"][1]["pdof/min"][1] = std::numeric_limits<double>::quiet_NaN();
+    QString location;
+    try {
+        (void)trajecta::core::formatRunDocument(doc);
+    } catch (const NonFiniteOutputError& e) {
+        location = QString::fromStdString(e.location());
+        QVERIFY(QString::fromUtf8(e.what()).contains("nothing was written"));
+    }
+    // The pointer escapes the '/' of the key (RFC 6901).
+    QCOMPARE(location, QStringLiteral("/edr/recorders/1/pdof~1min/1"));
+    QCOMPARE(trajecta::core::nonFiniteOutputCount(), before + 1);
+    ordered_json inf = ordered_json::object();
+    inf["value"] = -std::numeric_limits<double>::infinity();
+    QVERIFY_THROWS_EXCEPTION(NonFiniteOutputError, trajecta::core::requireFiniteOutput(inf));
+    QCOMPARE(trajecta::core::nonFiniteOutputCount(), before + 2);
+    // What `run` does with one: the quantity, or the array, that holds it is left out and
+    // its location listed; the rest stays.
+    ordered_json run = ordered_json::parse(
+        R"({"a": {"s": {"value": 1.0, "unit": "ft"}, "t": {"value": 2.0, "unit": "s"}},
+            "b": {"profile": [1.0, 2.0]}, "c": 3.0})");
+    run["a"]["s"]["value"] = std::numeric_limits<double>::quiet_NaN();
+    run["b"]["profile"][1] = std::numeric_limits<double>::infinity();
+    const std::vector<std::string> removed = trajecta::core::removeNonFinite(run);
+    QCOMPARE(removed.size(), std::size_t{2});
+    QVERIFY(std::find(removed.begin(), removed.end(), "/a/s") != removed.end());
+    QVERIFY(std::find(removed.begin(), removed.end(), "/b/profile") != removed.end());
+    QCOMPARE(QString::fromStdString(run.dump()),
+             QStringLiteral(R"({"a":{"t":{"value":2.0,"unit":"s"}},"b":{},"c":3.0})"));
+    QCOMPARE(trajecta::core::nonFiniteOutputCount(), before + 4);
+    // The map's CSV: comment lines are not data; a "nan" or "-inf" field is refused.
+    trajecta::core::requireFiniteCsv("# nan in a comment\nx,y,v\n1,2,3.5\n");
+    try {
+        trajecta::core::requireFiniteCsv("# header\n1,2,3\n4,5, -inf\n");
+        QFAIL("a -inf field passed");
+    } catch (const NonFiniteOutputError& e) {
+        QCOMPARE(QString::fromStdString(e.location()), QStringLiteral("line 3, column 3"));
+    }
+    QCOMPARE(trajecta::core::nonFiniteOutputCount(), before + 5);
 }
 
 QTEST_GUILESS_MAIN(TestGolden)

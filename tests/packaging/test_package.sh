@@ -101,6 +101,8 @@ cli_files=(
 )
 gui_files=(
     usr/bin/trajecta
+    usr/bin/trajecta-report
+    usr/share/man/man1/trajecta-report.1.gz
     usr/share/doc/trajecta/copyright
     usr/share/doc/trajecta/changelog.gz
     usr/share/man/man1/trajecta.1.gz
@@ -125,7 +127,7 @@ done
 
 step "binaries: stripped, no RUNPATH, no unused library"
 bins=(usr/bin/trajecta-cli)
-[[ "$gui" == ON ]] && bins+=(usr/bin/trajecta)
+[[ "$gui" == ON ]] && bins+=(usr/bin/trajecta usr/bin/trajecta-report)
 for b in "${bins[@]}"; do
     file -b "$root/$b" | grep -q ', stripped' || fail "/$b is not stripped"
     if readelf -d "$root/$b" | grep -qE 'R(UN)?PATH'; then
@@ -136,8 +138,16 @@ for b in "${bins[@]}"; do
 done
 
 # --- The command-line package, run as a user would ---------------------------------------
-step "trajecta-cli from the package"
+step "trajecta-cli without the GUI stack"
 cli="$root/usr/bin/trajecta-cli"
+# It links the core only: no Qt library, so neither in its package's Depends.
+if readelf -d "$cli" | grep -q 'NEEDED.*libQt'; then
+    fail "/usr/bin/trajecta-cli links Qt: $(readelf -d "$cli" | grep -o 'libQt[^]]*' | xargs)"
+fi
+cli_depends="$(dpkg-deb -f "$tmp/out/trajecta-cli_${version}_${arch}.deb" Depends)"
+grep -qi 'qt' <<<"$cli_depends" && fail "the trajecta-cli package depends on Qt: $cli_depends"
+
+step "trajecta-cli from the package"
 examples="$root/usr/share/trajecta/examples"
 out="$("$cli" --version)" || fail "trajecta-cli --version exits $?"
 [[ "$out" == "trajecta-cli $version "* ]] || fail "trajecta-cli --version printed '$out'"
@@ -183,6 +193,15 @@ for option in $(complete_words trajecta-cli map "$case" -); do
     grep -q -- "$option" <<<"$("$cli" --help)" || fail "completion offers unknown map $option"
 done
 
+# Without the desktop package, report says what it needs (exit 1), and writes nothing.
+if [[ "$gui" != ON ]]; then
+    if "$cli" report "$examples/arc-csi-2017-s8.trajecta.json" -o "$tmp/s8.pdf" 2>"$tmp/err"
+    then
+        fail "trajecta-cli report without trajecta-report exits 0"
+    fi
+    grep -q 'needs the trajecta package' "$tmp/err" || fail "report: $(cat "$tmp/err")"
+fi
+
 # --- The desktop package ---------------------------------------------------------------
 if [[ "$gui" == ON ]]; then
     step "desktop entry, AppStream, MIME type, icons"
@@ -223,6 +242,10 @@ if [[ "$gui" == ON ]]; then
         "$examples/arc-csi-2017-s8.trajecta.json" --screenshot "$tmp/shot.png"
     file -b "$tmp/shot.png" 2>/dev/null | grep -q "^PNG image data" ||
         fail "trajecta --screenshot wrote no PNG: $(file -b "$tmp/shot.png" 2>&1)"
+    # The unpacked trajecta-cli hands `report` over to the trajecta-report next to it.
+    must "trajecta-cli report (trajecta-report from the package)" "$cli" report \
+        "$examples/arc-csi-2017-s8.trajecta.json" -o "$tmp/s8.pdf" --samples 200
+    [[ "$(head -c 5 "$tmp/s8.pdf" 2>/dev/null)" == "%PDF-" ]] || fail "report wrote no PDF"
 fi
 
 step "packages"
