@@ -1,6 +1,9 @@
 // trajecta: the desktop application. Argument parsing only; the window is in ui/.
 
 #include "document/casedocument.h"
+#include "edr/edrworkspace.h"
+#include "edr/vehiclediagramview.h"
+#include "i18n/i18n.h"
 #include "mainwindow.h"
 #include "panels/fitpanel.h"
 #include "views/sceneview.h"
@@ -11,11 +14,8 @@
 #include <QEventLoop>
 #include <QFileInfo>
 #include <QIcon>
-#include <QLibraryInfo>
-#include <QLocale>
 #include <QPointer>
 #include <QTimer>
-#include <QTranslator>
 
 #include <cstdio>
 #include <functional>
@@ -47,6 +47,15 @@ int main(int argc, char* argv[])
 {
     QElapsedTimer sinceStart;
     sinceStart.start();
+    // --help and --version print and quit: they need no display (a terminal over ssh, a
+    // script), so they run on the offscreen platform unless the user chose one.
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray arg(argv[i]);
+        if ((arg == "--help" || arg == "-h" || arg == "-?" || arg == "--help-all" ||
+             arg == "--version" || arg == "-v") &&
+            !qEnvironmentVariableIsSet("QT_QPA_PLATFORM"))
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("Trajecta"));
     QApplication::setOrganizationName(QStringLiteral("Trajecta"));
@@ -56,10 +65,8 @@ int main(int argc, char* argv[])
     QGuiApplication::setDesktopFileName(QStringLiteral("org.trajecta.Trajecta"));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/org.trajecta.Trajecta.svg")));
 
-    QTranslator translator;
-    if (translator.load(QLocale(), QStringLiteral("trajecta"), QStringLiteral("_"),
-                        QStringLiteral(":/i18n")))
-        QApplication::installTranslator(&translator);
+    // Trajecta's and Qt's translations: the language of the settings, or the system's.
+    trajecta::ui::installTranslatorsFromSettings();
 
     QCommandLineParser parser;
     parser.setApplicationDescription(
@@ -95,8 +102,15 @@ int main(int argc, char* argv[])
     const QCommandLineOption runFit(
         QStringLiteral("run-fit"),
         QApplication::translate("main", "Run the case's fit at start (with --panel fit)."));
-    parser.addOptions({screenshot, measure, units, size, panel, runFit});
+    const QCommandLineOption language(
+        QStringLiteral("language"),
+        QApplication::translate("main", "Show the interface in LANGUAGE ('en', 'de' or 'es') "
+                                        "for this run, whatever the settings say."),
+        QStringLiteral("LANGUAGE"));
+    parser.addOptions({screenshot, measure, units, size, panel, runFit, language});
     parser.process(app);
+    if (parser.isSet(language))
+        trajecta::ui::installTranslators(parser.value(language));
 
     trajecta::ui::MainWindow window;
     const QStringList files = parser.positionalArguments();
@@ -125,7 +139,8 @@ int main(int argc, char* argv[])
     }
 
     if (parser.isSet(panel) && !window.raisePanel(parser.value(panel))) {
-        std::fprintf(stderr, "trajecta: --panel: expected results, fit or solve\n");
+        std::fprintf(stderr, "trajecta: --panel: %s\n",
+                     qPrintable(QApplication::translate("main", "expected results, fit or solve")));
         return 2;
     }
     if (parser.isSet(runFit))
@@ -149,7 +164,9 @@ int main(int argc, char* argv[])
                 }
                 const QString path = parser.value(screenshot);
                 if (!window.grab().save(path)) {
-                    std::fprintf(stderr, "trajecta: cannot write %s\n", qPrintable(path));
+                    std::fprintf(
+                        stderr, "trajecta: %s\n",
+                        qPrintable(QApplication::translate("main", "cannot write %1").arg(path)));
                     QApplication::exit(1);
                     return;
                 }
@@ -160,7 +177,13 @@ int main(int argc, char* argv[])
         }
     });
     if (shot || timing)
-        window.sceneView()->viewport()->installEventFilter(&firstPaint);
+        // An EDR-only case shows the EDR workspace: its diagram paints first there.
+        (window.document()->hasPedestrian() ? window.sceneView()->viewport()
+                                            : window.edrWorkspace()->diagram()->viewport())
+            ->installEventFilter(&firstPaint);
     window.show();
+    // Work a crashed or killed session left behind (ui/document/autosave.h).
+    if (!shot && !timing)
+        QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
     return QApplication::exec();
 }

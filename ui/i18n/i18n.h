@@ -32,8 +32,8 @@ QString languageDisplayName(const QString& language);
 /// source strings). An empty `language` follows the system locale (its UI languages in order
 /// of preference, e.g. from LANGUAGE or LANG). Translators installed by an earlier call are
 /// removed first, so calling it again switches the language while the program runs: Qt then
-/// sends QEvent::LanguageChange to every widget. Needs a QCoreApplication. The application's
-/// default QLocale follows the language, so numbers are formatted the same way.
+/// sends QEvent::LanguageChange to every widget. Needs a QCoreApplication. Numbers keep
+/// the system's format (QLocale), which is the user's, whatever the interface language.
 InstalledTranslations installTranslators(const QString& language);
 
 /// installTranslators(settings::language.get()): the user's choice, or the system's when the

@@ -1,0 +1,431 @@
+// The German and Spanish interface (translations/, ui/i18n/): the compiled catalogues load
+// with Qt's own; the main window's menus speak the language and keep one mnemonic per
+// letter in every menu; the catalogues are finished (at most 5 % unfinished, nothing
+// obsolete) and every translation keeps its source's placeholders; and every string the
+// program looks up while it builds its window and writes its reports is in the catalogue
+// under the context the program uses (what lupdate extracted is what tr() asks for).
+
+#include "casefile/casefile.h"
+#include "diagnostics/diagnostic.h"
+#include "document/diagnostictext.h"
+#include "i18n/i18n.h"
+#include "mainwindow.h"
+#include "report/reportwriter.h"
+
+#include <QAction>
+#include <QFile>
+#include <QLibraryInfo>
+#include <QMenu>
+#include <QMenuBar>
+#include <QRegularExpression>
+#include <QSet>
+#include <QTemporaryDir>
+#include <QTranslator>
+#include <QXmlStreamReader>
+#include <QtTest>
+
+#include <map>
+#include <set>
+
+namespace core = trajecta::core;
+using trajecta::ui::installTranslators;
+
+namespace {
+
+const QString kS8 = QStringLiteral(TRAJECTA_EXAMPLES_DIR "/arc-csi-2017-s8.trajecta.json");
+const QString kIptm = QStringLiteral(TRAJECTA_EXAMPLES_DIR "/iptm2018-test3.trajecta.json");
+const QStringList kLanguages = {QStringLiteral("de"), QStringLiteral("es")};
+
+/// One <message> of a .ts file.
+struct TsMessage {
+    QString context;
+    QString source;
+    QString comment;
+    QString type;             ///< "" (finished), "unfinished", "vanished" or "obsolete"
+    QStringList translations; ///< one, or the plural forms
+};
+
+QList<TsMessage> readTs(const QString& path, QString* error)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        *error = f.errorString();
+        return {};
+    }
+    QList<TsMessage> out;
+    QXmlStreamReader xml(&f);
+    QString context;
+    TsMessage m;
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (!xml.isStartElement())
+            continue;
+        const auto name = xml.name();
+        if (name == QLatin1String("name")) {
+            context = xml.readElementText();
+        } else if (name == QLatin1String("message")) {
+            m = TsMessage{context, {}, {}, {}, {}};
+        } else if (name == QLatin1String("source")) {
+            m.source = xml.readElementText();
+        } else if (name == QLatin1String("comment")) {
+            m.comment = xml.readElementText();
+        } else if (name == QLatin1String("translation")) {
+            m.type = xml.attributes().value(QLatin1String("type")).toString();
+            // Either text or <numerusform> children.
+            QString text;
+            while (!xml.atEnd()) {
+                xml.readNext();
+                if (xml.isCharacters())
+                    text += xml.text();
+                else if (xml.isStartElement() && xml.name() == QLatin1String("numerusform"))
+                    m.translations << xml.readElementText();
+                else if (xml.isEndElement() && xml.name() == QLatin1String("translation"))
+                    break;
+            }
+            if (m.translations.isEmpty())
+                m.translations << text;
+            out << m;
+        }
+    }
+    if (xml.hasError())
+        *error = xml.errorString();
+    return out;
+}
+
+QString tsPath(const QString& language)
+{
+    return QStringLiteral(TRAJECTA_SOURCE_DIR "/translations/trajecta_%1.ts").arg(language);
+}
+
+/// The %1..%9 (and %n) markers of `text`, sorted, each once.
+QStringList percentMarkers(const QString& text)
+{
+    QStringList found;
+    static const QRegularExpression marker(QStringLiteral("%(L?[1-9n])"));
+    for (auto it = marker.globalMatch(text); it.hasNext();)
+        found << it.next().captured(0);
+    found.sort();
+    found.removeDuplicates();
+    return found;
+}
+
+/// The {name} placeholders of a diagnostic template and the HTML tags of rich text.
+QStringList otherMarkers(const QString& text)
+{
+    QStringList found;
+    static const QRegularExpression marker(QStringLiteral("\\{[A-Za-z]+\\}|</?[a-z]+>"));
+    for (auto it = marker.globalMatch(text); it.hasNext();)
+        found << it.next().captured(0);
+    found.sort();
+    return found;
+}
+
+/// The mnemonic letter of a menu text ("Ö&ffnen…" -> "f"), or "" when it has none.
+QString mnemonic(const QString& text)
+{
+    for (qsizetype i = 0; i + 1 < text.size(); ++i) {
+        if (text[i] != QLatin1Char('&'))
+            continue;
+        if (text[i + 1] == QLatin1Char('&')) {
+            ++i; // "&&" is a literal ampersand
+            continue;
+        }
+        return text.mid(i + 1, 1).toLower();
+    }
+    return {};
+}
+
+/// Clashing mnemonics among `actions` (a menu bar's menus, or one menu's items), as
+/// "letter: text, text" lines; the submenus are checked in turn.
+QStringList mnemonicClashes(const QString& where, const QList<QAction*>& actions)
+{
+    QStringList clashes;
+    std::map<QString, QStringList> byLetter;
+    for (QAction* a : actions) {
+        if (a->isSeparator() || !a->isVisible() || a->text().isEmpty())
+            continue;
+        const QString m = mnemonic(a->text());
+        if (!m.isEmpty())
+            byLetter[m] << a->text();
+        if (QMenu* sub = a->menu())
+            clashes << mnemonicClashes(a->text(), sub->actions());
+    }
+    for (const auto& [letter, texts] : byLetter)
+        if (texts.size() > 1)
+            clashes
+                << QStringLiteral("%1 %2: %3").arg(where, letter, texts.join(QStringLiteral(", ")));
+    return clashes;
+}
+
+/// Records every lookup of the program's strings; translates nothing, so the translators
+/// installed before it still answer.
+class RecordingTranslator : public QTranslator {
+public:
+    bool isEmpty() const override { return false; }
+    QString translate(const char* context, const char* sourceText, const char* disambiguation,
+                      int) const override
+    {
+        m_lookups.insert({QString::fromUtf8(context), QString::fromUtf8(sourceText),
+                          QString::fromUtf8(disambiguation)});
+        return {};
+    }
+    std::set<std::tuple<QString, QString, QString>> lookups() const { return m_lookups; }
+
+private:
+    mutable std::set<std::tuple<QString, QString, QString>> m_lookups;
+};
+
+/// Qt's own contexts (QDialogButtonBox, QFileDialog, ...), which qtbase_*.qm translates.
+bool isQtContext(const QString& context)
+{
+    return context.size() > 1 && context[0] == QLatin1Char('Q') && context[1].isUpper() &&
+           !context.contains(QLatin1String("::"));
+}
+
+} // namespace
+
+class TestTranslations : public QObject {
+    Q_OBJECT
+private slots:
+    void cleanup();
+    void catalogueLoads_data();
+    void catalogueLoads();
+    void mainWindowSpeaksTheLanguage_data();
+    void mainWindowSpeaksTheLanguage();
+    void languageSwitchesLive();
+    void mnemonicsUniquePerMenu_data();
+    void mnemonicsUniquePerMenu();
+    void catalogueFinished_data();
+    void catalogueFinished();
+    void placeholdersKept_data();
+    void placeholdersKept();
+    void everyLookupIsExtracted();
+};
+
+void TestTranslations::cleanup()
+{
+    installTranslators(QStringLiteral("en"));
+}
+
+void TestTranslations::catalogueLoads_data()
+{
+    QTest::addColumn<QString>("language");
+    for (const QString& l : kLanguages)
+        QTest::newRow(qPrintable(l)) << l;
+}
+
+void TestTranslations::catalogueLoads()
+{
+    QFETCH(QString, language);
+    QVERIFY(trajecta::ui::availableLanguages().contains(language));
+    const auto installed = installTranslators(language);
+    QCOMPARE(installed.language, language);
+    QVERIFY(!installed.files.isEmpty());
+    QCOMPARE(installed.files.first(), QStringLiteral(":/i18n/trajecta_%1.qm").arg(language));
+    // Qt's own catalogue beside the program's, where the system has it.
+    const QString qtbase = QLibraryInfo::path(QLibraryInfo::TranslationsPath) +
+                           QStringLiteral("/qtbase_%1.qm").arg(language);
+    if (QFile::exists(qtbase)) {
+        QCOMPARE(installed.files.size(), 2);
+        QCOMPARE(installed.files.at(1), qtbase);
+        QVERIFY(QCoreApplication::translate("QPlatformTheme", "Cancel") != QLatin1String("Cancel"));
+    }
+    // A regional variant finds the language's catalogue; English loads none.
+    QCOMPARE(installTranslators(language + QStringLiteral("_XX")).language, language);
+    const auto english = installTranslators(QStringLiteral("en"));
+    QCOMPARE(english.language, QStringLiteral("en"));
+    QVERIFY(english.files.isEmpty());
+    QCOMPARE(QCoreApplication::translate("trajecta::ui::MainWindow", "&File"),
+             QStringLiteral("&File"));
+    QCOMPARE(trajecta::ui::languageDisplayName(QStringLiteral("de")), QStringLiteral("Deutsch"));
+    QCOMPARE(trajecta::ui::languageDisplayName(QStringLiteral("es")), QStringLiteral("Español"));
+}
+
+void TestTranslations::mainWindowSpeaksTheLanguage_data()
+{
+    QTest::addColumn<QString>("language");
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("help");
+    QTest::newRow("de") << QStringLiteral("de") << QStringLiteral("&Datei")
+                        << QStringLiteral("&Hilfe");
+    QTest::newRow("es") << QStringLiteral("es") << QStringLiteral("&Archivo")
+                        << QStringLiteral("A&yuda");
+}
+
+void TestTranslations::mainWindowSpeaksTheLanguage()
+{
+    QFETCH(QString, language);
+    QFETCH(QString, file);
+    QFETCH(QString, help);
+    installTranslators(language);
+    trajecta::ui::MainWindow w;
+    QStringList titles;
+    for (QAction* a : w.menuBar()->actions())
+        titles << a->text();
+    QVERIFY2(titles.contains(file), qPrintable(titles.join(QLatin1Char('|'))));
+    QVERIFY2(titles.contains(help), qPrintable(titles.join(QLatin1Char('|'))));
+    QVERIFY(!titles.contains(QStringLiteral("&File")));
+}
+
+void TestTranslations::languageSwitchesLive()
+{
+    // Installing another language tells every widget (QEvent::LanguageChange), which is what
+    // the settings dialog's choice relies on; the translations answer at once.
+    trajecta::ui::MainWindow w;
+    int changes = 0;
+    struct Counter : QObject {
+        int* n;
+        explicit Counter(int* count) : n(count) {}
+        bool eventFilter(QObject*, QEvent* e) override
+        {
+            if (e->type() == QEvent::LanguageChange)
+                ++*n;
+            return false;
+        }
+    } counter(&changes);
+    w.installEventFilter(&counter);
+    installTranslators(QStringLiteral("de"));
+    QCoreApplication::processEvents();
+    QVERIFY(changes > 0);
+    QCOMPARE(QCoreApplication::translate("trajecta::ui::MainWindow", "&File"),
+             QStringLiteral("&Datei"));
+    changes = 0;
+    installTranslators(QStringLiteral("es"));
+    QCoreApplication::processEvents();
+    QVERIFY(changes > 0);
+    QCOMPARE(QCoreApplication::translate("trajecta::ui::MainWindow", "&File"),
+             QStringLiteral("&Archivo"));
+    // Only the new language's translators are in place: no German is left behind.
+    QCOMPARE(QCoreApplication::translate("trajecta::ui::MainWindow", "&Help"),
+             QStringLiteral("A&yuda"));
+}
+
+void TestTranslations::mnemonicsUniquePerMenu_data()
+{
+    QTest::addColumn<QString>("language");
+    QTest::newRow("en") << QStringLiteral("en");
+    for (const QString& l : kLanguages)
+        QTest::newRow(qPrintable(l)) << l;
+}
+
+void TestTranslations::mnemonicsUniquePerMenu()
+{
+    QFETCH(QString, language);
+    installTranslators(language);
+    trajecta::ui::MainWindow w;
+    w.openFile(kS8, true);
+    const QList<QAction*> menus = w.menuBar()->actions();
+    QVERIFY(menus.size() >= 4);
+    const QStringList clashes = mnemonicClashes(QStringLiteral("menu bar"), menus);
+    QVERIFY2(clashes.isEmpty(), qPrintable(clashes.join(QStringLiteral("; "))));
+}
+
+void TestTranslations::catalogueFinished_data()
+{
+    QTest::addColumn<QString>("language");
+    for (const QString& l : kLanguages)
+        QTest::newRow(qPrintable(l)) << l;
+}
+
+void TestTranslations::catalogueFinished()
+{
+    QFETCH(QString, language);
+    QString error;
+    const QList<TsMessage> messages = readTs(tsPath(language), &error);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    QVERIFY(messages.size() > 500);
+    int unfinished = 0;
+    QStringList stale;
+    for (const TsMessage& m : messages) {
+        if (m.type == QLatin1String("unfinished"))
+            ++unfinished;
+        else if (m.type == QLatin1String("vanished") || m.type == QLatin1String("obsolete"))
+            stale << m.source;
+    }
+    qInfo("%s: %lld of %lld finished", qPrintable(language),
+          static_cast<long long>(messages.size() - unfinished),
+          static_cast<long long>(messages.size()));
+    QVERIFY2(stale.isEmpty(), qPrintable(stale.join(QStringLiteral(" | "))));
+    QVERIFY2(
+        unfinished * 20 <= messages.size(),
+        qPrintable(QStringLiteral("%1 of %2 unfinished").arg(unfinished).arg(messages.size())));
+}
+
+void TestTranslations::placeholdersKept_data()
+{
+    catalogueFinished_data();
+}
+
+void TestTranslations::placeholdersKept()
+{
+    QFETCH(QString, language);
+    QString error;
+    const QList<TsMessage> messages = readTs(tsPath(language), &error);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    QStringList wrong;
+    for (const TsMessage& m : messages) {
+        if (m.type == QLatin1String("unfinished"))
+            continue;
+        for (const QString& t : m.translations) {
+            if (t.isEmpty())
+                wrong << QStringLiteral("empty: %1").arg(m.source);
+            else if (percentMarkers(t) != percentMarkers(m.source) ||
+                     otherMarkers(t) != otherMarkers(m.source))
+                wrong << QStringLiteral("%1 -> %2").arg(m.source, t);
+        }
+    }
+    QVERIFY2(wrong.isEmpty(), qPrintable(wrong.join(QStringLiteral("\n"))));
+}
+
+void TestTranslations::everyLookupIsExtracted()
+{
+    // The program's strings as the running program asks for them: a string that tr() looks
+    // up under a context lupdate did not write (tr() in a class without Q_OBJECT, a nested
+    // class, a hand-written context) would never be translated.
+    QString error;
+    const QList<TsMessage> messages = readTs(tsPath(QStringLiteral("de")), &error);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    QSet<QString> known;
+    for (const TsMessage& m : messages)
+        known.insert(m.context + QChar(0) + m.source + QChar(0) + m.comment);
+
+    auto* recorder = new RecordingTranslator;
+    QCoreApplication::installTranslator(recorder);
+    {
+        trajecta::ui::MainWindow w;
+        w.openFile(kS8, true);
+        w.show();
+        QCoreApplication::processEvents();
+        const QTemporaryDir dir;
+        for (const QString& c : {kS8, kIptm}) {
+            trajecta::ui::ReportOptions o;
+            o.run.samples = 500;
+            o.caseFileName = QFileInfo(c).fileName();
+            trajecta::ui::ReportWriter writer(core::readCaseFile(c.toStdString()), o);
+            QVERIFY(writer.writePdf(dir.filePath(QFileInfo(c).baseName() + QStringLiteral(".pdf")),
+                                    &error));
+        }
+        for (const core::DiagnosticTemplate& t : core::diagnosticCatalogue())
+            trajecta::ui::diagnosticMessage(
+                core::Diagnostic{t.code, core::Severity::Warning, {}, {}},
+                core::UnitSystem::Imperial);
+    }
+    QCoreApplication::removeTranslator(recorder);
+    const auto lookups = recorder->lookups();
+    delete recorder;
+
+    QStringList missing;
+    int ours = 0;
+    for (const auto& [context, source, comment] : lookups) {
+        if (isQtContext(context))
+            continue;
+        ++ours;
+        if (!known.contains(context + QChar(0) + source + QChar(0) + comment))
+            missing << QStringLiteral("%1: %2").arg(context, source);
+    }
+    QVERIFY(ours > 300);
+    QVERIFY2(missing.isEmpty(), qPrintable(missing.join(QStringLiteral("\n"))));
+}
+
+QTEST_MAIN(TestTranslations)
+#include "test_translations.moc"
