@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <memory>
+#include <new>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -16,6 +18,9 @@
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__linux__)
+#include <sys/mman.h>
 #endif
 
 namespace trajecta::core {
@@ -746,6 +751,23 @@ bool searchPasses(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned
     }
 }
 
+// A column of n doubles, not zero-filled (every element read was written). On Linux it is
+// aligned to 2 MiB and offered to transparent huge pages: its first touch then costs one
+// page fault per 2 MiB instead of one per 4 KiB (the faults were a quarter of a 10^6-sample
+// command-line run).
+double* allocateColumn(std::size_t n)
+{
+    constexpr std::size_t kHuge2M = std::size_t(2) << 20;
+    const std::size_t bytes = (n * sizeof(double) + kHuge2M - 1) / kHuge2M * kHuge2M;
+    void* p = std::aligned_alloc(kHuge2M, bytes);
+    if (!p)
+        throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    madvise(p, bytes, MADV_HUGEPAGE); // advice only: without it the column works the same
+#endif
+    return static_cast<double*>(p);
+}
+
 // The whole summary from samples drawn again (no column kept).
 void redrawnRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned threads,
                 EdrMonteCarloResult& result)
@@ -819,6 +841,11 @@ EdrChainInput bestChainInput(const EdrMonteCarloInput& in)
     return c;
 }
 
+void EdrMonteCarlo::FreeColumn::operator()(double* p) const noexcept
+{
+    std::free(p);
+}
+
 EdrMonteCarloResult EdrMonteCarlo::run(const EdrMonteCarloInput& in,
                                        const EdrMonteCarloSettings& settings)
 {
@@ -837,7 +864,7 @@ EdrMonteCarloResult EdrMonteCarlo::run(const EdrMonteCarloInput& in,
     if (m_capacity < n) {
         for (auto& col : m_out) {
             col.reset();
-            col.reset(new double[n]);
+            col.reset(allocateColumn(n));
         }
         m_capacity = n;
     }

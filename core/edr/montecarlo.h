@@ -137,7 +137,10 @@ public:
     static constexpr std::size_t kChunk = 16384;
 
 private:
-    std::array<std::unique_ptr<double[]>, kEdrOutputCount> m_out;
+    struct FreeColumn {
+        void operator()(double* p) const noexcept;
+    };
+    std::array<std::unique_ptr<double[], FreeColumn>, kEdrOutputCount> m_out;
     std::size_t m_capacity = 0;
 };
 
