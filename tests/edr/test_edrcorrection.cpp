@@ -127,6 +127,7 @@ private slots:
     void monteCarloBracketsTruth();
     void monteCarloCuts();
     void monteCarloCorridorWidens();
+    void monteCarloFailedCountedNotSummarised();
     void monteCarloRedrawnEqualsKept_data();
     void monteCarloRedrawnEqualsKept();
 };
@@ -790,6 +791,43 @@ void TestEdrCorrection::monteCarloCorridorWidens()
     const auto width = [](const EdrDistribution& d) { return d.p95 - d.p05; };
     QVERIFY(width(with[EdrOutput::ClosingSpeed]) > width(without[EdrOutput::ClosingSpeed]));
     QCOMPARE(with[EdrOutput::ClosingSpeed].best, without[EdrOutput::ClosingSpeed].best);
+}
+
+void TestEdrCorrection::monteCarloFailedCountedNotSummarised()
+{
+    // Restitution normal (0.15, sd 0.05) truncated to e >= 0.3045: a draw falls inside with
+    // probability 0.001, so about 0.999^1001 = 37 % of the samples find no draw inside their
+    // limits in kMaxRedraws + 1 tries. They are counted as failed and left out of every
+    // summary: the histograms count the accepted samples only, and every percentile lies
+    // between the accepted samples' extremes; kept and redrawn summaries agree.
+    EdrMonteCarloInput in = publishedRanges({24.19, 5.09}, -90.0, {-7.80, -1.50});
+    in.restitution = EdrSampledValue::normal(0.15, 0.05);
+    in.restitution.limits = SampleLimits::closed(0.15 + 3.09 * 0.05, 1.0);
+    EdrMonteCarloSettings s;
+    s.samples = 4000;
+    EdrMonteCarlo mc;
+    const EdrMonteCarloResult r = mc.run(in, s);
+    QVERIFY2(r.failed > 1000 && r.failed < 2000, qPrintable(QString::number(r.failed)));
+    QCOMPARE(r.accepted + r.failed + r.cut, r.samples);
+    for (const EdrDistribution& d : r.outputs) {
+        std::uint64_t counted = 0;
+        for (std::uint64_t c : d.histogram.counts)
+            counted += c;
+        QCOMPARE(counted, std::uint64_t(r.accepted));
+        QVERIFY(std::isfinite(d.p05) && std::isfinite(d.p50) && std::isfinite(d.p95));
+        QVERIFY(d.min <= d.p05 && d.p05 <= d.p50 && d.p50 <= d.p95 && d.p95 <= d.max);
+    }
+    // e >= 0.3045 lowers every closing speed below the untruncated run's median.
+    in.restitution = EdrSampledValue::uniform(0.15, 0.05, 0.25);
+    const EdrMonteCarloResult plain = mc.run(in, s);
+    QVERIFY(r[EdrOutput::ClosingSpeed].max < plain[EdrOutput::ClosingSpeed].p50);
+    in.restitution = EdrSampledValue::normal(0.15, 0.05);
+    in.restitution.limits = SampleLimits::closed(0.15 + 3.09 * 0.05, 1.0);
+    s.keepLimit = 0;
+    const EdrMonteCarloResult redrawn = mc.run(in, s);
+    QCOMPARE(redrawn.failed, r.failed);
+    for (int j = 0; j < kEdrOutputCount; ++j)
+        QVERIFY(sameDistribution(r.outputs[j], redrawn.outputs[j]));
 }
 
 void TestEdrCorrection::monteCarloRedrawnEqualsKept_data()

@@ -1,10 +1,10 @@
 // Tornado and Monte Carlo of the pedestrian reconstruction (pedestrianuncertainty.h):
 // reproducible by seed and independent of the thread count, percentiles that converge
 // with their stated sampling error, truncation and out-of-domain samples counted.
+#include "pedestrian/error.h"
 #include "pedestrian/solve.h"
 #include "pedestrian/uncertainty.h"
 #include "publishedcases.h"
-#include "pedestrian/error.h"
 #include "units/units.h"
 
 #include <QtTest>
@@ -186,6 +186,13 @@ void TestPedestrianUncertainty::truncationAndDomainCounted()
     QCOMPARE(m.valid + m.outsideDomain, std::size_t(10000));
     // About (18.0 - 15) / 20 = 15 % of the speeds are too low.
     QVERIFY(m.outsideDomain > 1000 && m.outsideDomain < 2000);
+    // The percentiles and the histogram use the valid samples only.
+    std::size_t counted = 0;
+    for (std::size_t c : m.binCounts)
+        counted += c;
+    QCOMPARE(counted, m.valid);
+    for (const Percentile* q : {&m.p05, &m.p50, &m.p95})
+        QVERIFY(std::isfinite(q->value) && q->value >= m.min && q->value <= m.max);
 }
 
 void TestPedestrianUncertainty::histogramCountsEverySample()
