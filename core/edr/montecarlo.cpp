@@ -579,15 +579,18 @@ void summariseAll(EdrMonteCarloResult& result, int bins, unsigned threads, doubl
 // ---- Above the in-memory limit: the same summary from samples drawn again ----------------
 //
 // A chunk's samples depend only on (seed, chunk), so a pass can draw them again instead of
-// keeping them. Pass 1 counts and finds the extremes; pass 2 builds the fine histograms (the
-// same bins as for kept columns), which give the reported histogram and the sub-bin of each
-// percentile's rank; pass 3 gathers the samples of those sub-bins and selects the order
-// statistic, as for kept columns. A sub-bin holding more than kEdrGatherLimit samples (a
-// heavy tail stretches the range) is divided again, 4096 ways, in a further pass, until it
-// holds few enough or a single value. The percentiles are therefore the same exact order
-// statistics, with memory bounded by the histograms and the gathered sub-bins.
+// keeping them. Chunk 0, drawn first, gives provisional bins (its range widened, 65535
+// bins). Pass 1 counts, finds the extremes and histograms every output on the provisional
+// bins, which locates the bin of each percentile's rank; pass 2 counts the reported
+// histogram on the exact range (the kept columns' bins) and gathers the samples of the
+// located bins, whose order statistic at the rank is the percentile, as for kept columns.
+// A bin holding more than gatherLimit (kEdrGatherLimit) samples (a heavy tail stretches the range,
+// or the provisional range missed) is divided again, 4096 ways, in a further pass, until it holds
+// few enough or a single value. The percentiles are therefore the same exact order
+// statistics, with memory bounded by the histograms and the gathered bins.
 
 constexpr std::size_t kRefineBins = 4096;
+constexpr std::size_t kPilotBins = 65535;
 constexpr int kMaxRefinements = 24;
 
 // One percentile being found: the nested bins its rank lies in, its rank among the samples
@@ -598,6 +601,7 @@ struct RankSearch {
     std::vector<std::pair<Binning, std::size_t>> chain; // binning and the bin taken
     std::size_t rank = 0, count = 0;
     bool done = false;
+    EdrMonteCarloResult* owner = nullptr; // where the first search pass stores the histograms
     [[gnu::always_inline]] bool holds(const double* v) const
     {
         const double x = v[column];
@@ -616,47 +620,95 @@ struct SearchScratch {
     double lo = kHuge, hi = -kHuge;
 };
 
-// Pass 2: the fine histograms of every output, added up over the threads; starts the
-// searches of the three percentiles of each output.
-bool fineHistogramPass(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned threads,
-                       EdrMonteCarloResult& result, std::vector<RankSearch>& searches)
+// The bins of the first pass: chunk 0's extremes (drawn once more beforehand, 1/64 of the
+// samples at 2^20) widened by their spread on each side, 65535 bins. Samples outside fall
+// into the end bins; a search that lands there divides them further.
+std::array<Binning, kEdrOutputCount> pilotBinning(const Kernel& kernel,
+                                                  const EdrMonteCarloSettings& s, std::size_t n)
 {
+    auto none = [](const double*) {};
+    const ChunkTally t = runChunk(kernel, s.seed, 0, 0, std::min(n, EdrMonteCarlo::kChunk), none);
     std::array<Binning, kEdrOutputCount> binning;
-    std::array<std::size_t, kEdrOutputCount> sub{};
-    for (int j = 0; j < kEdrOutputCount; ++j)
-        binning[j] = fineBinning(result.outputs[j], s.bins, sub[j]);
-    const std::size_t nFine = static_cast<std::size_t>(binning[0].last) + 1;
+    for (int j = 0; j < kEdrOutputCount; ++j) {
+        const bool any = t.lo[j] <= t.hi[j]; // chunk 0 accepted a sample
+        const double lo = any ? t.lo[j] : 0.0, w = any ? t.hi[j] - t.lo[j] : 0.0;
+        binning[j] = Binning(lo - w, 3.0 * w, kPilotBins);
+    }
+    return binning;
+}
+
+// Pass 1: the counts, the extremes, and the histograms on the pilot's bins, added up over
+// the threads; starts the searches of the three percentiles of each output.
+bool countingPass(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned threads,
+                  EdrMonteCarloResult& result, std::vector<RankSearch>& searches)
+{
+    const std::size_t n = result.samples;
+    const auto pilot = pilotBinning(kernel, s, n);
+    std::vector<ChunkTally> tallies((n + EdrMonteCarlo::kChunk - 1) / EdrMonteCarlo::kChunk);
     std::vector<std::vector<std::uint32_t>> counts(threads * kEdrOutputCount,
-                                                   std::vector<std::uint32_t>(nFine, 0));
-    const bool ok = sweep(result.samples, threads, s, 1.0 / 3, 1.0 / 3,
+                                                   std::vector<std::uint32_t>(kPilotBins, 0));
+    const bool ok = sweep(n, threads, s, 0.0, 0.5,
                           [&](unsigned t, std::size_t chunk, std::size_t b, std::size_t e) {
                               std::vector<std::uint32_t>* c = &counts[t * kEdrOutputCount];
                               auto sink = [&](const double* v) {
                                   for (int j = 0; j < kEdrOutputCount; ++j)
-                                      ++c[j][binning[j](v[j])];
+                                      ++c[j][pilot[j](v[j])];
                               };
-                              runChunk(kernel, s.seed, chunk, b, e, sink);
+                              tallies[chunk] = runChunk(kernel, s.seed, chunk, b, e, sink);
                           });
+    startDistributions(result, kernel.own, addTallies(result, tallies));
+    if (!ok || result.accepted == 0)
+        return ok;
     const std::array<std::size_t, 3> ranks = percentileRanks(result.accepted);
     for (int j = 0; j < kEdrOutputCount; ++j) {
         std::vector<std::uint32_t>& fine = counts[static_cast<std::size_t>(j)];
         for (unsigned t = 1; t < threads; ++t)
-            for (std::size_t b = 0; b < nFine; ++b)
+            for (std::size_t b = 0; b < kPilotBins; ++b)
                 fine[b] += counts[t * kEdrOutputCount + static_cast<std::size_t>(j)][b];
         EdrDistribution& d = result.outputs[j];
-        coarseHistogram(fine, sub[j], s.bins, d);
         const RankBins rb = locateRanks(fine, ranks);
         double* targets[3] = {&d.p05, &d.p50, &d.p95};
         for (int q = 0; q < 3; ++q)
             searches.push_back({j,
                                 targets[q],
-                                {{binning[j], rb.bin[q]}},
+                                {{pilot[j], rb.bin[q]}},
                                 ranks[q] - rb.before[q],
                                 fine[rb.bin[q]],
                                 false});
     }
     return ok;
 }
+
+// The reported histograms, counted during the first search pass: the kept columns' fine
+// bins over [min, max] (fineBinning), `sub` of them to a reported bin.
+struct HistogramCounter {
+    std::array<Binning, kEdrOutputCount> fine;
+    std::array<std::size_t, kEdrOutputCount> sub{};
+    std::vector<std::vector<std::uint64_t>> counts; // [thread * outputs + output][bin]
+    HistogramCounter(const EdrMonteCarloResult& result, int bins, unsigned threads)
+        : counts(threads * kEdrOutputCount,
+                 std::vector<std::uint64_t>(static_cast<std::size_t>(std::max(bins, 1)), 0))
+    {
+        for (int j = 0; j < kEdrOutputCount; ++j)
+            fine[j] = fineBinning(result.outputs[j], bins, sub[j]);
+    }
+    [[gnu::always_inline]] void add(unsigned t, const double* v)
+    {
+        std::vector<std::uint64_t>* c = &counts[t * kEdrOutputCount];
+        for (int j = 0; j < kEdrOutputCount; ++j)
+            ++c[j][fine[j](v[j]) / sub[j]];
+    }
+    void store(EdrMonteCarloResult& result) const
+    {
+        for (std::size_t j = 0; j < std::size_t(kEdrOutputCount); ++j) {
+            auto& h = result.outputs[j].histogram.counts;
+            h.assign(counts[j].size(), 0);
+            for (std::size_t t = 0; t < counts.size() / kEdrOutputCount; ++t)
+                for (std::size_t b = 0; b < h.size(); ++b)
+                    h[b] += counts[t * kEdrOutputCount + j][b];
+        }
+    }
+};
 
 // What a pass found for one search, over all threads: selects the percentile from the
 // gathered samples, or takes the refined bin that holds the rank.
@@ -700,7 +752,8 @@ void advanceSearch(RankSearch& r, const std::vector<SearchScratch*>& parts, bool
 // Passes 3, 4, ...: gathers the samples of every search's bin that holds few enough, and
 // divides the others again, until every percentile is found.
 bool searchPasses(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned threads,
-                  std::size_t n, std::vector<RankSearch>& searches)
+                  std::size_t n, std::vector<RankSearch>& searches, HistogramCounter& histograms,
+                  std::size_t& passes)
 {
     for (int pass = 0;; ++pass) {
         std::vector<RankSearch*> open;
@@ -713,7 +766,7 @@ bool searchPasses(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned
         std::vector<char> gather(m);
         std::vector<Binning> refine(m);
         for (std::size_t i = 0; i < m; ++i) {
-            gather[i] = open[i]->count <= kEdrGatherLimit || pass >= kMaxRefinements;
+            gather[i] = open[i]->count <= s.gatherLimit || pass >= kMaxRefinements;
             const auto& [binning, bin] = open[i]->chain.back();
             refine[i] = binning.inner(bin, kRefineBins);
         }
@@ -721,27 +774,34 @@ bool searchPasses(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned
         for (std::size_t i = 0; i < threads * m; ++i)
             if (!gather[i % m])
                 scratch[i].counts.assign(kRefineBins, 0);
-        const bool ok = sweep(n, threads, s, 2.0 / 3, 1.0 / 3,
-                              [&](unsigned t, std::size_t chunk, std::size_t b, std::size_t e) {
-                                  SearchScratch* own = &scratch[t * m];
-                                  auto sink = [&](const double* v) {
-                                      for (std::size_t i = 0; i < m; ++i) {
-                                          if (!open[i]->holds(v))
-                                              continue;
-                                          const double x = v[open[i]->column];
-                                          if (gather[i]) {
-                                              own[i].bucket.push_back(x);
-                                              continue;
-                                          }
-                                          ++own[i].counts[refine[i](x)];
-                                          own[i].lo = std::min(own[i].lo, x);
-                                          own[i].hi = std::max(own[i].hi, x);
-                                      }
-                                  };
-                                  runChunk(kernel, s.seed, chunk, b, e, sink);
-                              });
+        // Progress: pass 1 was the first half, each search pass half of what is left.
+        const double share = 0.5 * std::pow(0.5, pass);
+        const auto work = [&](unsigned t, std::size_t chunk, std::size_t b, std::size_t e) {
+            SearchScratch* own = &scratch[t * m];
+            auto sink = [&](const double* v) {
+                if (pass == 0)
+                    histograms.add(t, v);
+                for (std::size_t i = 0; i < m; ++i) {
+                    if (!open[i]->holds(v))
+                        continue;
+                    const double x = v[open[i]->column];
+                    if (gather[i]) {
+                        own[i].bucket.push_back(x);
+                        continue;
+                    }
+                    ++own[i].counts[refine[i](x)];
+                    own[i].lo = std::min(own[i].lo, x);
+                    own[i].hi = std::max(own[i].hi, x);
+                }
+            };
+            runChunk(kernel, s.seed, chunk, b, e, sink);
+        };
+        const bool ok = sweep(n, threads, s, 1.0 - share, share, work);
+        ++passes;
         if (!ok)
             return false;
+        if (pass == 0)
+            histograms.store(*searches.front().owner);
         for (std::size_t i = 0; i < m; ++i) {
             std::vector<SearchScratch*> parts;
             for (unsigned t = 0; t < threads; ++t)
@@ -772,32 +832,17 @@ double* allocateColumn(std::size_t n)
 void redrawnRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned threads,
                 EdrMonteCarloResult& result)
 {
-    const std::size_t n = result.samples;
-    const std::size_t chunks = (n + EdrMonteCarlo::kChunk - 1) / EdrMonteCarlo::kChunk;
-    std::vector<ChunkTally> tallies(chunks);
-    const auto noSink = [](const double*) {};
-    result.cancelled = !sweep(n, threads, s, 0.0, 1.0 / 3,
-                              [&](unsigned, std::size_t chunk, std::size_t b, std::size_t e) {
-                                  auto sink = noSink;
-                                  tallies[chunk] = runChunk(kernel, s.seed, chunk, b, e, sink);
-                              });
-    const auto range = addTallies(result, tallies);
-    startDistributions(result, kernel.own, range);
+    std::vector<RankSearch> searches;
+    result.cancelled = !countingPass(kernel, s, threads, result, searches);
     result.passes = 1;
     if (result.cancelled || result.accepted == 0)
         return;
-    std::vector<RankSearch> searches;
-    result.cancelled = !fineHistogramPass(kernel, s, threads, result, searches);
-    result.passes = 2;
-    if (result.cancelled)
-        return;
-    // Each pass of the searches draws the samples once more; the deepest search took as
-    // many passes as it has nested bins.
-    result.cancelled = !searchPasses(kernel, s, threads, n, searches);
-    std::size_t deepest = 0;
-    for (const RankSearch& r : searches)
-        deepest = std::max(deepest, r.chain.size());
-    result.passes += deepest;
+    for (RankSearch& r : searches)
+        r.owner = &result;
+    HistogramCounter histograms(result, s.bins, threads);
+    // Each pass of the searches draws the samples once more.
+    result.cancelled =
+        !searchPasses(kernel, s, threads, result.samples, searches, histograms, result.passes);
 }
 
 } // namespace

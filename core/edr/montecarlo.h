@@ -69,7 +69,7 @@ struct EdrMonteCarloInput {
 /// Up to this many samples a run keeps the accepted samples' outputs in memory (40 bytes a
 /// sample: 42 MB here). Above it, memory stays bounded: nothing per sample is kept, and
 /// the same summary (histograms, and the percentiles as the same exact order statistics)
-/// is taken from the samples drawn again, chunk by chunk, in three or more passes
+/// is taken from the samples drawn again, chunk by chunk, in two or more passes
 /// (montecarlo.cpp, "Above the in-memory limit").
 inline constexpr std::size_t kEdrKeepLimit = std::size_t(1) << 20;
 /// Above the in-memory limit, a percentile's samples are gathered once the histogram bin
@@ -84,6 +84,9 @@ struct EdrMonteCarloSettings {
     /// Samples up to which the outputs are kept in memory (the default kEdrKeepLimit; a
     /// test lowers it to compare both ways of summarising).
     std::size_t keepLimit = kEdrKeepLimit;
+    /// Above keepLimit: the most samples of a bin gathered for a percentile (the default
+    /// kEdrGatherLimit; a test lowers it to make the bins divide again).
+    std::size_t gatherLimit = kEdrGatherLimit;
     /// Called from worker threads with the fraction done; return false to cancel.
     /// Must be thread-safe.
     std::function<bool(double)> progress;
@@ -117,7 +120,7 @@ struct EdrMonteCarloResult {
     std::size_t failed = 0;
     std::size_t cut = 0; ///< rejected by the selection cuts
     bool cancelled = false;
-    /// How many times the samples were drawn: 1 when kept in memory, 3 or more above
+    /// How many times the samples were drawn: 1 when kept in memory, 2 or more above
     /// keepLimit (the same numbers each time).
     std::size_t passes = 1;
     EdrChainResult bestChain; ///< the chain at the best-estimate inputs

@@ -834,12 +834,15 @@ void TestEdrCorrection::monteCarloRedrawnEqualsKept_data()
 {
     QTest::addColumn<bool>("heavyTail");
     QTest::addColumn<bool>("cuts");
-    QTest::newRow("published ranges") << false << false;
-    QTest::newRow("published ranges, cuts") << false << true;
+    QTest::addColumn<bool>("constant");
+    QTest::newRow("published ranges") << false << false << false;
+    QTest::newRow("published ranges, cuts") << false << true << false;
     // Vehicle 2's mass normal with an sd as large as itself (truncated to m > 0): the mass
-    // ratio and the closing speed get a tail so long that the histogram bin holding the
-    // percentiles holds more than kEdrGatherLimit samples and is divided again.
-    QTest::newRow("heavy tail") << true << false;
+    // ratio and the closing speed get a long tail; with a gather limit of 64 samples the
+    // bins holding the percentiles are divided again, some more than once.
+    QTest::newRow("heavy tail") << true << false << false;
+    // Every input constant: every sample has the same outputs, a bin that cannot be divided.
+    QTest::newRow("all constant") << false << false << true;
 }
 
 void TestEdrCorrection::monteCarloRedrawnEqualsKept()
@@ -848,7 +851,16 @@ void TestEdrCorrection::monteCarloRedrawnEqualsKept()
     // again. It must be the very same numbers (counts, extremes, percentiles, histograms).
     QFETCH(bool, heavyTail);
     QFETCH(bool, cuts);
+    QFETCH(bool, constant);
     EdrMonteCarloInput in = publishedRanges({24.19, 5.09}, -90.0, {-7.80, -1.50});
+    if (constant) {
+        const auto fix = [](EdrSampledValue& v) { v = EdrSampledValue::constant(v.best); };
+        for (EdrSampledValue* v : {&in.positionX, &in.positionY, &in.theta2, &in.restitution})
+            fix(*v);
+        for (EdrSampledVehicle& v : in.vehicles)
+            for (EdrSampledValue* x : {&v.inertiaFactor, &v.impulseX, &v.impulseY})
+                fix(*x);
+    }
     if (heavyTail)
         in.vehicles[1].mass =
             EdrSampledValue::normal(in.vehicles[1].mass.best, in.vehicles[1].mass.best);
@@ -856,15 +868,24 @@ void TestEdrCorrection::monteCarloRedrawnEqualsKept()
     if (cuts)
         in.cuts.dv1Cg = std::make_pair(toSI(6.2, "mph"), toSI(6.5, "mph"));
     EdrMonteCarloSettings s;
-    s.samples = heavyTail ? 300000 : 100000;
+    s.samples = 100000;
     s.seed = 7;
     s.threads = 2;
     EdrMonteCarlo mc;
     const EdrMonteCarloResult kept = mc.run(in, s);
     s.keepLimit = 0;
+    if (heavyTail || constant)
+        s.gatherLimit = 64;
     const EdrMonteCarloResult redrawn = mc.run(in, s);
     QCOMPARE(kept.passes, std::size_t(1));
-    QVERIFY(redrawn.passes >= (heavyTail ? 4u : 3u));
+    // Two passes (counts and provisional bins; exact histograms and the gather), more when
+    // a bin is divided again.
+    if (heavyTail)
+        QVERIFY2(redrawn.passes > 2, qPrintable(QString::number(redrawn.passes)));
+    else if (constant) // the one bin cannot be divided: its samples' extremes are equal
+        QCOMPARE(redrawn.passes, std::size_t(2));
+    else
+        QCOMPARE(redrawn.passes, std::size_t(2));
     QVERIFY(!redrawn.cancelled);
     QCOMPARE(redrawn.accepted, kept.accepted);
     QCOMPARE(redrawn.failed, kept.failed);
