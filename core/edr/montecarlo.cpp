@@ -689,14 +689,19 @@ struct HistogramCounter {
         : counts(threads * kEdrOutputCount,
                  std::vector<std::uint64_t>(static_cast<std::size_t>(std::max(bins, 1)), 0))
     {
-        for (int j = 0; j < kEdrOutputCount; ++j)
+        for (int j = 0; j < kEdrOutputCount; ++j) {
             fine[j] = fineBinning(result.outputs[j], bins, sub[j]);
+            inverse[j] = ((std::uint64_t(1) << 32) + sub[j] - 1) / sub[j];
+        }
     }
+    // b / sub as (b * ceil(2^32 / sub)) >> 32: exact for b < 2^16 and sub < 2^16, and a
+    // multiplication where a division per sample and output cost a third of the pass.
+    std::array<std::uint64_t, kEdrOutputCount> inverse{};
     [[gnu::always_inline]] void add(unsigned t, const double* v)
     {
         std::vector<std::uint64_t>* c = &counts[t * kEdrOutputCount];
         for (int j = 0; j < kEdrOutputCount; ++j)
-            ++c[j][fine[j](v[j]) / sub[j]];
+            ++c[j][(fine[j](v[j]) * inverse[j]) >> 32];
     }
     void store(EdrMonteCarloResult& result) const
     {
