@@ -19,7 +19,9 @@ add_library(trajecta_render STATIC
   timeplotfigure.h timeplotfigure.cpp
   tornadofigure.h tornadofigure.cpp
   histogramfigure.h histogramfigure.cpp
-  edrheatmapfigure.h edrheatmapfigure.cpp)
+  edrheatmapfigure.h edrheatmapfigure.cpp
+  vehiclediagramfigure.h vehiclediagramfigure.cpp
+  edrsummaryfigure.h edrsummaryfigure.cpp)
 add_library(Trajecta::Render ALIAS trajecta_render)
 target_include_directories(trajecta_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trajecta_render PUBLIC Trajecta::Core Qt6::Gui Qt6::Widgets Qt6::Charts)

@@ -3,8 +3,12 @@
 // Run offscreen: QT_QPA_PLATFORM=offscreen bench_gui
 
 #include "document/casedocument.h"
+#include "edr/edrmapspanel.h"
+#include "edr/edrworkspace.h"
+#include "edr/vehiclediagramview.h"
 #include "mainwindow.h"
 #include "panels/plotspanel.h"
+#include "views/heatmapview.h"
 #include "views/sceneview.h"
 #include "views/throwplot.h"
 #include "views/timeplot.h"
@@ -13,8 +17,10 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QMouseEvent>
 #include <QProcess>
 #include <QSet>
+#include <QTabWidget>
 #include <QTest>
 #include <QUndoStack>
 
@@ -105,6 +111,53 @@ void BM_EditWithoutPaint(benchmark::State& state)
     QCoreApplication::processEvents();
 }
 BENCHMARK(BM_EditWithoutPaint)->Unit(benchmark::kMillisecond)->MinTime(0.5);
+
+/// The EDR workspace on the IPTM test (issue 9): a mouse move of a drag of recorder A in the
+/// vehicle diagram to the repaint of the diagram and both maps (|dv_x^CG| and |dv_y^CG| at
+/// 200 x 80 cells): the edit through the document, the best-estimate analysis of the four
+/// recorders, both maps recomputed, the results and editors refreshed, and the paint.
+void BM_EdrDragToRepaint(benchmark::State& state)
+{
+    trajecta::ui::MainWindow w;
+    if (!w.openFile(QStringLiteral(TRAJECTA_EXAMPLES_DIR "/iptm2018-test3.trajecta.json"), true)) {
+        state.SkipWithError("cannot open the IPTM example");
+        return;
+    }
+    w.resize(1600, 1000);
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w)) {
+        state.SkipWithError("window not exposed");
+        return;
+    }
+    auto* ws = w.edrWorkspace();
+    auto* diagram = ws->diagram();
+    PaintWatcher watcher({diagram->viewport(), ws->maps()->longitudinalView()->viewport(),
+                          ws->maps()->lateralView()->viewport()});
+    QCoreApplication::processEvents();
+    const auto at = diagram->recorderPixel(0);
+    if (!at || ws->maps()->map() == nullptr) {
+        state.SkipWithError("no recorder A or no map");
+        return;
+    }
+    const auto send = [diagram](QEvent::Type type, QPointF p, Qt::MouseButtons buttons) {
+        QMouseEvent e(type, p, diagram->mapToGlobal(p), Qt::LeftButton, buttons, Qt::NoModifier);
+        QApplication::sendEvent(diagram, &e);
+    };
+    send(QEvent::MouseButtonPress, *at, Qt::LeftButton);
+    int i = 0;
+    for (auto _ : state) {
+        watcher.reset();
+        // Towards the R0 line and back, a pixel a step.
+        const double dx = (i++ % 40 < 20) ? (i % 20) : 20 - (i % 20);
+        send(QEvent::MouseMove, *at + QPointF(dx, 0.5 * dx), Qt::LeftButton);
+        while (!watcher.allPainted())
+            QCoreApplication::processEvents(QEventLoop::AllEvents);
+    }
+    send(QEvent::MouseButtonRelease, *at, Qt::NoButton);
+    state.counters["map_cells"] =
+        double(ws->maps()->map()->grid().nx * ws->maps()->map()->grid().ny);
+}
+BENCHMARK(BM_EdrDragToRepaint)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 /// The whole program, launched offscreen, from exec to its first paint (it prints the time
 /// from main() and quits); the wall time includes process start and exit.

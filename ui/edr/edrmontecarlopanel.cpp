@@ -1,0 +1,301 @@
+#include "edr/edrmontecarlopanel.h"
+
+#include "document/casedocument.h"
+#include "render/displayunits.h"
+#include "views/histogramview.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QThread>
+#include <QVBoxLayout>
+
+#include <exception>
+
+namespace trajecta::ui {
+
+namespace {
+constexpr core::EdrOutput kOutputs[3] = {core::EdrOutput::DvCgX, core::EdrOutput::DvCgY,
+                                         core::EdrOutput::ClosingSpeed};
+}
+
+EdrSummaryView::EdrSummaryView(QWidget* parent)
+    : FigureView(std::make_unique<render::EdrSummaryFigure>(), parent)
+{
+    setObjectName(QStringLiteral("EdrSummaryView"));
+    setAccessibleName(tr("Monte Carlo summary of every recorder"));
+    m_figure = static_cast<render::EdrSummaryFigure*>(mutableFigure());
+}
+
+void EdrSummaryView::setData(const render::EdrSummaryData& data, core::UnitSystem units)
+{
+    m_figure->setData(data, units);
+    update();
+}
+
+EdrMonteCarloPanel::EdrMonteCarloPanel(CaseDocument* doc, QWidget* parent)
+    : QWidget(parent), m_doc(doc), m_thread(new QThread(this)), m_worker(new QObject),
+      m_cancel(std::make_shared<std::atomic<bool>>(false))
+{
+    setObjectName(QStringLiteral("EdrMonteCarloPanel"));
+    m_worker->moveToThread(m_thread);
+    connect(m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    m_thread->start();
+
+    m_run = new QPushButton(tr("Run Monte Carlo"));
+    m_run->setObjectName(QStringLiteral("RunEdrMonteCarlo"));
+    m_cancelButton = new QPushButton(tr("Cancel"));
+    m_cancelButton->setEnabled(false);
+    m_bar = new QProgressBar;
+    m_bar->setRange(0, 1000);
+    m_bar->setTextVisible(false);
+    m_status = new QLabel(tr("Not run: the ranges need the Monte Carlo."));
+    m_status->setWordWrap(true);
+    m_recorder = new QComboBox;
+    m_recorder->setAccessibleName(tr("Recorder of the histograms"));
+    auto* top = new QHBoxLayout;
+    top->addWidget(m_run);
+    top->addWidget(m_cancelButton);
+    top->addWidget(m_bar, 1);
+    auto* known = new QGridLayout;
+    const QString names[3] = {tr("True \u0394v_x^CG"), tr("True \u0394v_y^CG"),
+                              tr("True closing speed")};
+    for (int k = 0; k < 3; ++k) {
+        m_knownBoxes[k] = new QCheckBox(names[k]);
+        m_known[k] = new QDoubleSpinBox;
+        m_known[k]->setRange(-500, 500);
+        m_known[k]->setDecimals(2);
+        m_known[k]->setEnabled(false);
+        known->addWidget(m_knownBoxes[k], 0, 2 * k);
+        known->addWidget(m_known[k], 0, 2 * k + 1);
+        connect(m_knownBoxes[k], &QCheckBox::toggled, m_known[k], &QWidget::setEnabled);
+        connect(m_knownBoxes[k], &QCheckBox::toggled, this, &EdrMonteCarloPanel::showRecorder);
+        connect(m_known[k], &QDoubleSpinBox::valueChanged, this, &EdrMonteCarloPanel::showRecorder);
+    }
+    m_referenceBox = new QCheckBox(tr("Reference |\u0394v^CG|"));
+    m_reference = new QDoubleSpinBox;
+    m_reference->setRange(0, 500);
+    m_reference->setDecimals(2);
+    m_reference->setEnabled(false);
+    known->addWidget(m_referenceBox, 1, 0);
+    known->addWidget(m_reference, 1, 1);
+    connect(m_referenceBox, &QCheckBox::toggled, m_reference, &QWidget::setEnabled);
+    connect(m_referenceBox, &QCheckBox::toggled, this, &EdrMonteCarloPanel::showSummary);
+    connect(m_reference, &QDoubleSpinBox::valueChanged, this, &EdrMonteCarloPanel::showSummary);
+
+    auto* histograms = new QGridLayout;
+    for (int k = 0; k < 3; ++k) {
+        m_histograms[k] = new HistogramView;
+        m_histograms[k]->setMinimumSize(220, 170);
+        histograms->addWidget(m_histograms[k], k / 2, k % 2);
+    }
+    m_summary = new EdrSummaryView;
+    m_summary->setMinimumSize(220, 170);
+    histograms->addWidget(m_summary, 1, 1);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addLayout(top);
+    layout->addWidget(m_status);
+    auto* pick = new QHBoxLayout;
+    pick->addWidget(new QLabel(tr("Histograms of")));
+    pick->addWidget(m_recorder, 1);
+    layout->addLayout(pick);
+    layout->addLayout(known);
+    layout->addLayout(histograms, 1);
+
+    connect(m_run, &QPushButton::clicked, this, [this] { start(); });
+    connect(m_cancelButton, &QPushButton::clicked, this, &EdrMonteCarloPanel::cancel);
+    connect(m_recorder, &QComboBox::currentIndexChanged, this, &EdrMonteCarloPanel::showRecorder);
+    connect(this, &EdrMonteCarloPanel::progress, this,
+            [this](double f) { m_bar->setValue(static_cast<int>(f * 1000)); });
+    const auto edited = [this] {
+        ++m_edit;
+        if (m_result)
+            m_status->setText(tr("The case changed since the last run: run the Monte Carlo "
+                                 "again for its ranges."));
+        m_result.reset();
+        rebuildRecorders();
+        showSummary();
+    };
+    connect(m_doc, &CaseDocument::edrChanged, this, edited);
+    connect(m_doc, &CaseDocument::caseReset, this, edited);
+    connect(m_doc, &CaseDocument::unitSystemChanged, this, [this] {
+        showRecorder();
+        showSummary();
+    });
+    rebuildRecorders();
+    showSummary();
+}
+
+EdrMonteCarloPanel::~EdrMonteCarloPanel()
+{
+    // The worker sees the flag at its next progress report; nothing is delivered after.
+    m_cancel->store(true);
+    m_thread->quit();
+    m_thread->wait();
+}
+
+void EdrMonteCarloPanel::rebuildRecorders()
+{
+    const QSignalBlocker block(m_recorder);
+    const int previous = m_recorder->currentIndex();
+    m_recorder->clear();
+    if (const core::EdrCase* edr = m_doc->edr())
+        for (const auto& r : edr->recorders)
+            m_recorder->addItem(QString::fromStdString(r.recorder.name));
+    m_recorder->setCurrentIndex(std::clamp(previous, 0, m_recorder->count() - 1));
+    showRecorder();
+}
+
+bool EdrMonteCarloPanel::start()
+{
+    const core::EdrCase* edr = m_doc->edr();
+    if (m_running || !edr)
+        return false;
+    m_running = true;
+    m_cancelled = false;
+    m_cancel->store(false);
+    m_run->setEnabled(false);
+    m_cancelButton->setEnabled(true);
+    m_bar->setValue(0);
+    const std::size_t samples = core::edrMonteCarloSettings(*edr, {}).samples;
+    m_status->setText(
+        tr("Sampling %n draws per recorder\u2026", nullptr, static_cast<int>(samples)));
+    auto cancel = m_cancel;
+    EdrMonteCarloPanel* self = this;
+    core::EdrCase c = *edr;
+    // A case without a `montecarlo` block samples with the defaults (the rule table's).
+    if (!c.montecarlo)
+        c.montecarlo.emplace();
+    const quint64 edit = m_edit;
+    QMetaObject::invokeMethod(m_worker, [self, c, edit, cancel] {
+        core::EdrAnalysisOptions options;
+        const std::size_t n = c.recorders.size();
+        // The core reports each recorder's fraction from its threads; overall progress
+        // counts the recorders begun (a fraction that falls back starts the next one).
+        auto state = std::make_shared<std::pair<std::atomic<int>, std::atomic<int>>>(0, 0);
+        options.progress = [self, cancel, state, n](double f) {
+            const int permille = static_cast<int>(f * 1000);
+            const int last = state->second.exchange(permille);
+            if (permille + 500 < last)
+                ++state->first;
+            const double overall =
+                (std::min<double>(state->first, double(n) - 1) + f) / std::max<double>(1, n);
+            QMetaObject::invokeMethod(
+                self, [self, overall] { emit self->progress(overall); }, Qt::QueuedConnection);
+            return !cancel->load();
+        };
+        auto analysis = std::make_shared<core::EdrAnalysis>();
+        try {
+            *analysis = core::analyseEdr(c, options);
+        } catch (const std::exception& e) {
+            core::Diagnostic d{"edr.error", core::Severity::Error, "/edr", {}};
+            d.args.push_back(core::DiagnosticArg::textArg("text", e.what()));
+            analysis->diagnostics.push_back(std::move(d));
+        }
+        QMetaObject::invokeMethod(
+            self,
+            [self, analysis, edit] {
+                self->arrived(std::const_pointer_cast<const core::EdrAnalysis>(analysis), edit);
+            },
+            Qt::QueuedConnection);
+    });
+    return true;
+}
+
+void EdrMonteCarloPanel::cancel()
+{
+    m_cancel->store(true);
+}
+
+void EdrMonteCarloPanel::arrived(std::shared_ptr<const core::EdrAnalysis> analysis, quint64 edit)
+{
+    m_running = false;
+    m_run->setEnabled(true);
+    m_cancelButton->setEnabled(false);
+    bool cancelled = false;
+    for (const auto& r : analysis->recorders)
+        cancelled = cancelled || (r.montecarlo && r.montecarlo->cancelled);
+    m_cancelled = cancelled || m_cancel->load();
+    if (m_cancelled) {
+        m_status->setText(tr("Cancelled: no ranges."));
+        m_bar->setValue(0);
+    } else if (edit != m_edit) {
+        m_status->setText(tr("The case changed during the run: run the Monte Carlo again."));
+    } else {
+        m_result = std::move(analysis);
+        m_bar->setValue(1000);
+        std::size_t samples = 0;
+        for (const auto& r : m_result->recorders)
+            if (r.montecarlo)
+                samples = std::max(samples, r.montecarlo->samples);
+        m_status->setText(tr("%n draws per recorder, seed as the case gives it (the command "
+                             "line's numbers).",
+                             nullptr, static_cast<int>(samples)));
+    }
+    showRecorder();
+    showSummary();
+    emit finished(m_result);
+}
+
+void EdrMonteCarloPanel::showRecorder()
+{
+    const int k = m_recorder->currentIndex();
+    const core::UnitSystem u = m_doc->unitSystem();
+    for (int i = 0; i < 3; ++i)
+        m_known[i]->setSuffix(QLatin1Char(' ') +
+                              render::unitLabel(core::Dimension::Speed, u, core::SpeedStyle::Road));
+    const core::EdrMonteCarloResult* mc = nullptr;
+    if (m_result && k >= 0 && k < static_cast<int>(m_result->recorders.size()) &&
+        m_result->recorders[static_cast<size_t>(k)].montecarlo)
+        mc = &*m_result->recorders[static_cast<size_t>(k)].montecarlo;
+    for (int i = 0; i < 3; ++i) {
+        render::HistogramFigureData d;
+        if (mc) {
+            d = render::HistogramFigureData::fromEdr(*mc, kOutputs[i]);
+            if (m_knownBoxes[i]->isChecked())
+                d.trueValue = render::fromDisplay(m_known[i]->value(), core::Dimension::Speed, u,
+                                                  core::SpeedStyle::Road);
+        }
+        m_histograms[i]->setData(d, u);
+    }
+}
+
+void EdrMonteCarloPanel::showSummary()
+{
+    const core::EdrAnalysis& live = m_doc->edrAnalysis();
+    const core::UnitSystem u = m_doc->unitSystem();
+    m_reference->setSuffix(QLatin1Char(' ') +
+                           render::unitLabel(core::Dimension::Speed, u, core::SpeedStyle::Road));
+    render::EdrSummaryData data;
+    for (std::size_t k = 0; k < live.recorders.size(); ++k) {
+        const core::EdrRecorderAnalysis& r = live.recorders[k];
+        if (r.status == core::EdrStatus::OnR0Line)
+            continue;
+        render::EdrSummaryData::Row row;
+        row.name = QString::fromStdString(r.name);
+        row.best = core::norm(r.chain.dvCg[static_cast<size_t>(r.vehicle - 1)]);
+        row.reading = core::norm(r.readingVehicle);
+        if (m_result && k < m_result->recorders.size() && m_result->recorders[k].montecarlo) {
+            const core::EdrDistribution& d =
+                (*m_result->recorders[k].montecarlo)[core::EdrOutput::DvCg];
+            row.p05 = d.p05;
+            row.p95 = d.p95;
+            row.min = d.min;
+            row.max = d.max;
+        }
+        data.rows.push_back(row);
+    }
+    if (m_referenceBox->isChecked())
+        data.reference = render::fromDisplay(m_reference->value(), core::Dimension::Speed, u,
+                                             core::SpeedStyle::Road);
+    m_summary->setData(data, u);
+}
+
+} // namespace trajecta::ui
