@@ -1,5 +1,6 @@
 // EDR engine speed (targets: 10^6 Monte Carlo samples of the whole chain for one recorder
-// in <= 50 ms on 2 cores; a 400 x 160 position map in <= 5 ms). Inputs: recorder A of the
+// in <= 10 ms on 2 cores (issue 13; the whole command-line run against numpy is
+// cli_vs_numpy.sh); a 400 x 160 position map in <= 5 ms). Inputs: recorder A of the
 // 2018 IPTM crash test 3 with the published Monte Carlo ranges; and the whole typed analysis
 // of the bundled IPTM case (four recorders, 10^5 samples each, diagnostics included).
 #include "casefile/casefile.h"
