@@ -544,7 +544,7 @@
         <translation>keine Zahl</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+42"/>
         <source>Note</source>
         <translation>Anmerkung</translation>
     </message>
@@ -562,8 +562,8 @@
 <context>
     <name>FileSafety</name>
     <message>
-        <location filename="../ui/document/filesafety.cpp" line="+71"/>
-        <location line="+12"/>
+        <location filename="../ui/document/filesafety.cpp" line="+74"/>
+        <location line="+19"/>
         <source>Could not write %1: %2. The previous file, if any, is unchanged.</source>
         <translation>%1 konnte nicht geschrieben werden: %2. Eine vorhandene frühere Datei ist unverändert.</translation>
     </message>
@@ -597,6 +597,14 @@
     </message>
 </context>
 <context>
+    <name>QDockWidget</name>
+    <message>
+        <location filename="../ui/training/traininggallery.cpp" line="+115"/>
+        <source>Exercise</source>
+        <translation>Übung</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <location filename="../ui/edr/edreditorpanel.cpp" line="+340"/>
@@ -612,6 +620,149 @@
         <location line="+119"/>
         <source>Change Monte Carlo corridor</source>
         <translation>Monte-Carlo-Korridor ändern</translation>
+    </message>
+</context>
+<context>
+    <name>Quantity</name>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="+65"/>
+        <source>vehicle speed at first contact</source>
+        <translation>Fahrzeuggeschwindigkeit beim Erstkontakt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>vehicle deceleration during contact (g)</source>
+        <translation>Fahrzeugverzögerung im Kontakt (g)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>vehicle deceleration after separation (g)</source>
+        <translation>Fahrzeugverzögerung nach der Trennung (g)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>vehicle travel during contact</source>
+        <translation>Fahrzeugweg im Kontakt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>vehicle travel at constant speed after separation</source>
+        <translation>Fahrzeugweg mit konstanter Geschwindigkeit nach der Trennung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>pedestrian CG travel from first contact to launch</source>
+        <translation>Weg des Fußgängerschwerpunkts vom Erstkontakt bis zum Abwurf</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>pedestrian CG height at launch</source>
+        <translation>Schwerpunkthöhe des Fußgängers beim Abwurf</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>launch angle above the road</source>
+        <translation>Abwurfwinkel über der Fahrbahn</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>pedestrian launch speed / vehicle speed</source>
+        <translation>Abwurfgeschwindigkeit Fußgänger / Fahrzeuggeschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>impulse ratio of the pedestrian-ground impact</source>
+        <translation>Impulsverhältnis des Bodenaufpralls</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>pedestrian-road drag factor (g)</source>
+        <translation>Verzögerungsbeiwert Fußgänger–Fahrbahn (g)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>road grade, positive uphill</source>
+        <translation>Fahrbahnneigung, positiv bergauf</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>vehicle mass</source>
+        <translation>Fahrzeugmasse</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>pedestrian mass</source>
+        <translation>Masse des Fußgängers</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>gravity</source>
+        <translation>Erdbeschleunigung</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>vehicle speed after the momentum exchange</source>
+        <translation>Fahrzeuggeschwindigkeit nach dem Impulsaustausch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>pedestrian launch speed</source>
+        <translation>Abwurfgeschwindigkeit des Fußgängers</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>end of contact</source>
+        <translation>Ende des Kontakts</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>flight range</source>
+        <translation>Flugweite</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>first ground contact</source>
+        <translation>erster Bodenkontakt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>slide/tumble distance to rest</source>
+        <translation>Rutsch-/Rollstrecke bis zur Endlage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>throw distance, first contact to rest</source>
+        <translation>Wurfweite, Erstkontakt bis Endlage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>pedestrian at rest</source>
+        <translation>Fußgänger in Endlage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>end of constant-speed travel</source>
+        <translation>Ende der Fahrt mit konstanter Geschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>vehicle braking distance after separation</source>
+        <translation>Bremsweg des Fahrzeugs nach der Trennung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>vehicle travel, first contact to rest</source>
+        <translation>Fahrzeugweg, Erstkontakt bis Endlage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>vehicle at rest</source>
+        <translation>Fahrzeug in Endlage</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rest separation s_c - s_p</source>
+        <translation>Endlagenabstand s_c - s_p</translation>
     </message>
 </context>
 <context>
@@ -1600,7 +1751,7 @@
         <translation>Messwert:</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+60"/>
         <source>%1&apos;s estimate</source>
         <translation>Schätzung von %1</translation>
     </message>
@@ -2273,7 +2424,7 @@
 <context>
     <name>trajecta::ui::FitPanel</name>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="+40"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="+41"/>
         <source>&amp;Free inputs and bounds</source>
         <translation>&amp;Freie Eingaben und Grenzen</translation>
     </message>
@@ -2732,7 +2883,7 @@
 <context>
     <name>trajecta::ui::MainWindow</name>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="+148"/>
+        <location filename="../ui/mainwindow.cpp" line="+149"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
@@ -2804,12 +2955,12 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+92"/>
+        <location line="+93"/>
         <source>New</source>
         <translation>Neu</translation>
     </message>
     <message>
-        <location line="-89"/>
+        <location line="-90"/>
         <source>&amp;Open…</source>
         <translation>Ö&amp;ffnen…</translation>
     </message>
@@ -2932,6 +3083,11 @@
         <location line="+1"/>
         <source>&amp;Manual</source>
         <translation>&amp;Handbuch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Training Gallery...</source>
+        <translation>&amp;Trainingsgalerie…</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -3133,7 +3289,7 @@
 <context>
     <name>trajecta::ui::ParameterPanel</name>
     <message>
-        <location filename="../ui/panels/parameterpanel.cpp" line="+41"/>
+        <location filename="../ui/panels/parameterpanel.cpp" line="+42"/>
         <source>Wrap</source>
         <translation>Aufladen (Wrap)</translation>
     </message>
@@ -3252,37 +3408,37 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+31"/>
+        <location line="+32"/>
         <source>Symbol</source>
         <translation>Symbol</translation>
     </message>
     <message>
-        <location line="-31"/>
-        <location line="+354"/>
+        <location line="-32"/>
+        <location line="+356"/>
         <source>Input</source>
         <translation>Eingabe</translation>
     </message>
     <message>
-        <location line="-354"/>
-        <location line="+246"/>
+        <location line="-356"/>
+        <location line="+248"/>
         <location line="+34"/>
         <source>Value</source>
         <translation>Wert</translation>
     </message>
     <message>
-        <location line="-280"/>
-        <location line="+298"/>
+        <location line="-282"/>
+        <location line="+300"/>
         <source>Uncertainty</source>
         <translation>Unsicherheit</translation>
     </message>
     <message>
-        <location line="-298"/>
-        <location line="+112"/>
+        <location line="-300"/>
+        <location line="+114"/>
         <source>Note</source>
         <translation>Anmerkung</translation>
     </message>
     <message>
-        <location line="-262"/>
+        <location line="-264"/>
         <source>default</source>
         <translation>Voreinstellung</translation>
     </message>
@@ -3359,7 +3515,7 @@
         <translation>Die Anpassungsgüte Q wird unabhängig von den Anzeigeeinheiten mit Strecken in Fuß und Zeiten in Sekunden ausgewertet, damit eine Anpassung in metrischer und angloamerikanischer Ansicht dieselben Parameter und dasselbe Q liefert.</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+35"/>
         <source>Outputs</source>
         <translation>Ergebnisse</translation>
     </message>
@@ -3375,24 +3531,24 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+103"/>
+        <location line="+104"/>
         <source>Output</source>
         <translation>Ausgabe</translation>
     </message>
     <message>
-        <location line="-103"/>
+        <location line="-104"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+103"/>
+        <location line="+104"/>
         <source>Measured</source>
         <translation>Gemessen</translation>
     </message>
     <message>
-        <location line="-103"/>
-        <location line="+103"/>
+        <location line="-104"/>
+        <location line="+104"/>
         <source>Residual</source>
         <translation>Residuum</translation>
     </message>
@@ -4401,7 +4557,7 @@
 <context>
     <name>trajecta::ui::ResultsPanel</name>
     <message>
-        <location filename="../ui/panels/resultspanel.cpp" line="+32"/>
+        <location filename="../ui/panels/resultspanel.cpp" line="+33"/>
         <source>Symbol</source>
         <translation>Symbol</translation>
     </message>
@@ -4789,6 +4945,124 @@ Der Impulssatz ergibt ein Fahrzeug-Delta-V von %1; mit dem aufgezeichneten Delta
     </message>
 </context>
 <context>
+    <name>trajecta::ui::TaskPanel</name>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="+33"/>
+        <source>Task %1</source>
+        <translation>Aufgabe %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>a number</source>
+        <translation>eine Zahl</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>answer in %1</source>
+        <translation>Antwort in %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Check</source>
+        <translation>Prüfen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Hint</source>
+        <translation>Hinweis</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reveal</source>
+        <translation>Aufdecken</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Export Score...</source>
+        <translation>Ergebnis exportieren…</translation>
+    </message>
+    <message>
+        <location line="+57"/>
+        <source>Type an answer first.</source>
+        <translation>Zuerst eine Antwort eingeben.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cannot read the answer: %1</source>
+        <translation>Die Antwort ist nicht lesbar: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+32"/>
+        <source>This exercise cannot be graded here: %1</source>
+        <translation>Diese Übung kann hier nicht bewertet werden: %1</translation>
+    </message>
+    <message>
+        <location line="-25"/>
+        <source>Correct.</source>
+        <translation>Richtig.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Not within the tolerance. Check your method, or ask for a hint.</source>
+        <translation>Nicht innerhalb der Toleranz. Die Methode prüfen oder einen Hinweis anfordern.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>This task has no hints.</source>
+        <translation>Diese Aufgabe hat keine Hinweise.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>No more hints.</source>
+        <translation>Keine weiteren Hinweise.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Hint %1: %2</source>
+        <translation>Hinweis %1: %2</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Expected (the model&apos;s answer): %1</source>
+        <translation>Erwartet (Antwort des Modells): %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Measured truth: %1 (%2)</source>
+        <translation>Gemessener wahrer Wert: %1 (%2)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+24"/>
+        <source>%n task(s)</source>
+        <translation>
+            <numerusform>%n Aufgabe</numerusform>
+            <numerusform>%n Aufgaben</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Score: %1 of %2 correct</source>
+        <translation>Ergebnis: %1 von %2 richtig</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <location line="+5"/>
+        <source>Export Score</source>
+        <translation>Ergebnis exportieren</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>Score (*.json)</source>
+        <translation>Ergebnis (*.json)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+</context>
+<context>
     <name>trajecta::ui::ThrowPlot</name>
     <message>
         <location filename="../ui/views/throwplot.cpp" line="+17"/>
@@ -4855,6 +5129,49 @@ Der Impulssatz ergibt ein Fahrzeug-Delta-V von %1; mit dem aufgezeichneten Delta
         <location line="+27"/>
         <source>%1 at %2: %3 = %4; at %5: %3 = %6</source>
         <translation>%1 bei %2: %3 = %4; bei %5: %3 = %6</translation>
+    </message>
+</context>
+<context>
+    <name>trajecta::ui::TrainingGallery</name>
+    <message>
+        <location filename="../ui/training/traininggallery.cpp" line="-88"/>
+        <source>introductory</source>
+        <translation>Einstieg</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>intermediate</source>
+        <translation>Fortgeschritten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>advanced</source>
+        <translation>Experte</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <location line="+67"/>
+        <location line="+5"/>
+        <location line="+5"/>
+        <source>Training Gallery</source>
+        <translation>Trainingsgalerie</translation>
+    </message>
+    <message>
+        <location line="-75"/>
+        <source>Exercises on instrumented crash tests with published data. Opening one starts student mode: the hidden inputs are not in the case you work, and the task panel grades your answers against the model and shows the measured truth.</source>
+        <translation>Übungen an instrumentierten Crashversuchen mit veröffentlichten Daten. Das Öffnen einer Übung startet den Übungsmodus: die verborgenen Eingaben fehlen im bearbeiteten Fall, und die Aufgabenansicht bewertet Ihre Antworten anhand des Modells und zeigt den gemessenen wahren Wert.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%1
+%2 - %3</source>
+        <translation>%1
+%2 - %3</translation>
+    </message>
+    <message>
+        <location line="+59"/>
+        <source>Discard the unsaved changes of the open case?</source>
+        <translation>Die ungespeicherten Änderungen des geöffneten Falls verwerfen?</translation>
     </message>
 </context>
 <context>

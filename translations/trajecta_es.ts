@@ -72,17 +72,17 @@
         <translation>no es un número</translation>
     </message>
     <message>
-        <location filename="../ui/document/diagnostictext.cpp" line="73"/>
+        <location filename="../ui/document/diagnostictext.cpp" line="75"/>
         <source>Note</source>
         <translation>Nota</translation>
     </message>
     <message>
-        <location filename="../ui/document/diagnostictext.cpp" line="75"/>
+        <location filename="../ui/document/diagnostictext.cpp" line="77"/>
         <source>Warning</source>
         <translation>Advertencia</translation>
     </message>
     <message>
-        <location filename="../ui/document/diagnostictext.cpp" line="77"/>
+        <location filename="../ui/document/diagnostictext.cpp" line="79"/>
         <source>Error</source>
         <translation>Error</translation>
     </message>
@@ -562,18 +562,18 @@
 <context>
     <name>FileSafety</name>
     <message>
-        <location filename="../ui/document/filesafety.cpp" line="71"/>
-        <location filename="../ui/document/filesafety.cpp" line="83"/>
+        <location filename="../ui/document/filesafety.cpp" line="74"/>
+        <location filename="../ui/document/filesafety.cpp" line="93"/>
         <source>Could not write %1: %2. The previous file, if any, is unchanged.</source>
         <translation>No se pudo escribir %1: %2. El archivo anterior, si existía, no ha cambiado.</translation>
     </message>
     <message>
-        <location filename="../ui/document/filesafety.cpp" line="102"/>
+        <location filename="../ui/document/filesafety.cpp" line="112"/>
         <source>Could not read %1 to keep it as %2: %3</source>
         <translation>No se pudo leer %1 para conservarlo como %2: %3</translation>
     </message>
     <message>
-        <location filename="../ui/document/filesafety.cpp" line="111"/>
+        <location filename="../ui/document/filesafety.cpp" line="121"/>
         <source>Could not keep the previous version of %1: %2</source>
         <translation>No se pudo conservar la versión anterior de %1: %2</translation>
     </message>
@@ -581,19 +581,27 @@
 <context>
     <name>FitWords</name>
     <message>
-        <location filename="../ui/document/diagnostictext.cpp" line="98"/>
+        <location filename="../ui/document/diagnostictext.cpp" line="100"/>
         <source>yes</source>
         <translation>sí</translation>
     </message>
     <message>
-        <location filename="../ui/document/diagnostictext.cpp" line="99"/>
+        <location filename="../ui/document/diagnostictext.cpp" line="101"/>
         <source>no</source>
         <translation>no</translation>
     </message>
     <message>
-        <location filename="../ui/document/diagnostictext.cpp" line="101"/>
+        <location filename="../ui/document/diagnostictext.cpp" line="103"/>
         <source>, at a bound</source>
         <translation>, en un límite</translation>
+    </message>
+</context>
+<context>
+    <name>QDockWidget</name>
+    <message>
+        <location filename="../ui/training/traininggallery.cpp" line="115"/>
+        <source>Exercise</source>
+        <translation>Ejercicio</translation>
     </message>
 </context>
 <context>
@@ -612,6 +620,149 @@
         <location filename="../ui/edr/edreditorpanel.cpp" line="463"/>
         <source>Change Monte Carlo corridor</source>
         <translation>Cambiar el corredor de Monte Carlo</translation>
+    </message>
+</context>
+<context>
+    <name>Quantity</name>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="65"/>
+        <source>vehicle speed at first contact</source>
+        <translation>velocidad del vehículo en el primer contacto</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="67"/>
+        <source>vehicle deceleration during contact (g)</source>
+        <translation>deceleración del vehículo durante el contacto (g)</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="71"/>
+        <source>vehicle deceleration after separation (g)</source>
+        <translation>deceleración del vehículo tras la separación (g)</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="75"/>
+        <source>vehicle travel during contact</source>
+        <translation>recorrido del vehículo durante el contacto</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="78"/>
+        <source>vehicle travel at constant speed after separation</source>
+        <translation>recorrido del vehículo a velocidad constante tras la separación</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="80"/>
+        <source>pedestrian CG travel from first contact to launch</source>
+        <translation>recorrido del CG del peatón del primer contacto al lanzamiento</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="85"/>
+        <source>pedestrian CG height at launch</source>
+        <translation>altura del CG del peatón en el lanzamiento</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="88"/>
+        <source>launch angle above the road</source>
+        <translation>ángulo de lanzamiento sobre la calzada</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="95"/>
+        <source>pedestrian launch speed / vehicle speed</source>
+        <translation>velocidad de lanzamiento del peatón / velocidad del vehículo</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="100"/>
+        <source>impulse ratio of the pedestrian-ground impact</source>
+        <translation>relación de impulsos del impacto peatón-suelo</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="105"/>
+        <source>pedestrian-road drag factor (g)</source>
+        <translation>factor de arrastre peatón-calzada (g)</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="109"/>
+        <source>road grade, positive uphill</source>
+        <translation>pendiente de la vía, positiva cuesta arriba</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="112"/>
+        <source>vehicle mass</source>
+        <translation>masa del vehículo</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="114"/>
+        <source>pedestrian mass</source>
+        <translation>masa del peatón</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="116"/>
+        <source>gravity</source>
+        <translation>gravedad</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="131"/>
+        <source>vehicle speed after the momentum exchange</source>
+        <translation>velocidad del vehículo tras el intercambio de cantidad de movimiento</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="132"/>
+        <source>pedestrian launch speed</source>
+        <translation>velocidad de lanzamiento del peatón</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="133"/>
+        <source>end of contact</source>
+        <translation>fin del contacto</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="134"/>
+        <source>flight range</source>
+        <translation>alcance del vuelo</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="135"/>
+        <source>first ground contact</source>
+        <translation>primer contacto con el suelo</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="136"/>
+        <source>slide/tumble distance to rest</source>
+        <translation>distancia de deslizamiento/rodadura hasta la posición final</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="137"/>
+        <source>throw distance, first contact to rest</source>
+        <translation>distancia de proyección, del primer contacto a la posición final</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="138"/>
+        <source>pedestrian at rest</source>
+        <translation>peatón en posición final</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="139"/>
+        <source>end of constant-speed travel</source>
+        <translation>fin del recorrido a velocidad constante</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="140"/>
+        <source>vehicle braking distance after separation</source>
+        <translation>distancia de frenado del vehículo tras la separación</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="141"/>
+        <source>vehicle travel, first contact to rest</source>
+        <translation>recorrido del vehículo, del primer contacto a la posición final</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="142"/>
+        <source>vehicle at rest</source>
+        <translation>vehículo en posición final</translation>
+    </message>
+    <message>
+        <location filename="../core/pedestrian/rules.cpp" line="143"/>
+        <source>rest separation s_c - s_p</source>
+        <translation>separación entre posiciones finales s_c - s_p</translation>
     </message>
 </context>
 <context>
@@ -1600,32 +1751,32 @@
         <translation>Lectura:</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrmapspanel.cpp" line="128"/>
+        <location filename="../ui/edr/edrmapspanel.cpp" line="140"/>
         <source>%1&apos;s estimate</source>
         <translation>Estimación de %1</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrmapspanel.cpp" line="133"/>
+        <location filename="../ui/edr/edrmapspanel.cpp" line="145"/>
         <source>Preset %1</source>
         <translation>Predefinido %1</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrmapspanel.cpp" line="134"/>
+        <location filename="../ui/edr/edrmapspanel.cpp" line="146"/>
         <source>Custom PDOF and magnitude</source>
         <translation>PDOF y magnitud personalizadas</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrmapspanel.cpp" line="152"/>
+        <location filename="../ui/edr/edrmapspanel.cpp" line="164"/>
         <source>%1 has no estimate to map (%2): pick another truth.</source>
         <translation>%1 no tiene estimación que representar (%2): elija otro valor real.</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrmapspanel.cpp" line="192"/>
+        <location filename="../ui/edr/edrmapspanel.cpp" line="204"/>
         <source>The case has no EDR section.</source>
         <translation>El caso no tiene sección EDR.</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrmapspanel.cpp" line="212"/>
+        <location filename="../ui/edr/edrmapspanel.cpp" line="224"/>
         <source>Vehicle %1 has no width: the map assumes half its length.</source>
         <translation>El vehículo %1 no tiene anchura: el mapa supone la mitad de su longitud.</translation>
     </message>
@@ -2273,168 +2424,168 @@
 <context>
     <name>trajecta::ui::FitPanel</name>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="40"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="41"/>
         <source>&amp;Free inputs and bounds</source>
         <translation>Entradas &amp;libres y límites</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="48"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="49"/>
         <source>Fit %1 free</source>
         <translation>Ajustar %1 libre</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="60"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="61"/>
         <source>%1 lower bound</source>
         <translation>%1 límite inferior</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="61"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="62"/>
         <source>%1 upper bound</source>
         <translation>%1 límite superior</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="71"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="72"/>
         <source>a2 = a0 (braking throughout)</source>
         <translation>a2 = a0 (frenada continua)</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="81"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="82"/>
         <source>&amp;Run fit</source>
         <translation>&amp;Ejecutar ajuste</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="82"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="83"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="83"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="84"/>
         <source>&amp;Apply fitted values</source>
         <translation>&amp;Aplicar valores ajustados</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="89"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="90"/>
         <source>Fit progress</source>
         <translation>Progreso del ajuste</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="105"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="106"/>
         <source>Input</source>
         <translation>Entrada</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="105"/>
-        <location filename="../ui/panels/fitpanel.cpp" line="108"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="106"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="109"/>
         <source>Fitted</source>
         <translation>Ajustado</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="105"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="106"/>
         <source>Profile range</source>
         <translation>Rango del perfil</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="105"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="106"/>
         <source>Std. error</source>
         <translation>Error est.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="105"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="106"/>
         <source>Determined</source>
         <translation>Determinado</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="108"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="109"/>
         <source>Output</source>
         <translation>Salida</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="108"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="109"/>
         <source>Measured</source>
         <translation>Medido</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="108"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="109"/>
         <source>Residual</source>
         <translation>Residuo</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="108"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="109"/>
         <source>Part of Q</source>
         <translation>Parte de Q</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="117"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="118"/>
         <source>Fitted parameters</source>
         <translation>Parámetros ajustados</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="118"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="119"/>
         <source>Fit residuals</source>
         <translation>Residuos del ajuste</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="200"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="201"/>
         <source>Tie a2 to a0 in the fit, the solve and the Monte Carlo.</source>
         <translation>Vincular a2 a a0 en el ajuste, la resolución y el Monte Carlo.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="201"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="202"/>
         <source>a2 is not in the inputs: it follows a0 (the default). Give a2 a value to fit it on its own.</source>
         <translation>a2 no está en las entradas: sigue a a0 (valor predeterminado). Dé un valor a a2 para ajustarlo por separado.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="224"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="225"/>
         <source>No measured evidence: enter measured outputs in the parameter panel to fit to.</source>
         <translation>No hay evidencia medida: introduzca salidas medidas en el panel de parámetros para ajustar.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="226"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="227"/>
         <source>Fits to %1. Q = Σ (w · (model − measured))² with distances in ft and times in s, whatever the display units.</source>
         <translation>Ajusta a %1. Q = Σ (w · (modelo − medido))² con distancias en ft y tiempos en s, sean cuales sean las unidades de visualización.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="282"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="283"/>
         <source>The case asks for no fit: choose at least one free input.</source>
         <translation>El caso no pide ningún ajuste: elija al menos una entrada libre.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="310"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="311"/>
         <source>Fitting…</source>
         <translation>Ajustando…</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="327"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="328"/>
         <source>The case asks for no fit.</source>
         <translation>El caso no pide ningún ajuste.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="329"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="330"/>
         <source>The fit could not run: %1</source>
         <translation>No se pudo ejecutar el ajuste: %1</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="332"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="333"/>
         <source>Cancelled before the fit ran.</source>
         <translation>Cancelado antes de ejecutar el ajuste.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="362"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="363"/>
         <source>Fit complete</source>
         <translation>Ajuste completo</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="365"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="366"/>
         <source>Cancelled</source>
         <translation>Cancelado</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="368"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="369"/>
         <source>No feasible point</source>
         <translation>Ningún punto factible</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/panels/fitpanel.cpp" line="373"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="374"/>
         <source>%1: Q = %2 after %n evaluations; condition number %3.</source>
         <translation>
             <numerusform>%1: Q = %2 tras %n evaluación; número de condición %3.</numerusform>
@@ -2442,32 +2593,32 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="383"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="384"/>
         <source>This result is of other free inputs than the case now has: run the fit again to apply it.</source>
         <translation>Este resultado corresponde a otras entradas libres distintas de las que tiene ahora el caso: vuelva a ejecutar el ajuste para aplicarlo.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="404"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="405"/>
         <source>%1 fitted at %2 lies outside its uncertainty range %3 – %4: review the range (the Monte Carlo and the tornado use it) or the fit&apos;s bounds.</source>
         <translation>%1 ajustado en %2 está fuera de su rango de incertidumbre %3 – %4: revise el rango (lo usan el Monte Carlo y el tornado) o los límites del ajuste.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="432"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="433"/>
         <source>The result is of other free inputs than the case has now.</source>
         <translation>El resultado corresponde a otras entradas libres distintas de las que tiene ahora el caso.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="458"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="459"/>
         <source>The evidence does not fix this input (singular: no standard error).</source>
         <translation>La evidencia no fija esta entrada (singular: sin error estándar).</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="452"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="453"/>
         <source>singular</source>
         <translation>singular</translation>
     </message>
     <message>
-        <location filename="../ui/panels/fitpanel.cpp" line="507"/>
+        <location filename="../ui/panels/fitpanel.cpp" line="508"/>
         <source>Apply fit (Q = %1)</source>
         <translation>Aplicar ajuste (Q = %1)</translation>
     </message>
@@ -2732,400 +2883,405 @@
 <context>
     <name>trajecta::ui::MainWindow</name>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="148"/>
+        <location filename="../ui/mainwindow.cpp" line="149"/>
         <source>Ready</source>
         <translation>Listo</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="185"/>
         <location filename="../ui/mainwindow.cpp" line="186"/>
+        <location filename="../ui/mainwindow.cpp" line="187"/>
         <source>Parameters</source>
         <translation>Parámetros</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="190"/>
+        <location filename="../ui/mainwindow.cpp" line="191"/>
         <source>Results</source>
         <translation>Resultados</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="192"/>
+        <location filename="../ui/mainwindow.cpp" line="193"/>
         <source>Fit</source>
         <translation>Ajuste</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="194"/>
+        <location filename="../ui/mainwindow.cpp" line="195"/>
         <source>Solve</source>
         <translation>Resolución</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="203"/>
+        <location filename="../ui/mainwindow.cpp" line="204"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="204"/>
+        <location filename="../ui/mainwindow.cpp" line="205"/>
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="63"/>
+        <location filename="../ui/mainwindow.cpp" line="64"/>
         <source>File changed on disk</source>
         <translation>Archivo modificado en el disco</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="64"/>
+        <location filename="../ui/mainwindow.cpp" line="65"/>
         <source>%1 was changed on disk since it was opened or last saved.</source>
         <translation>%1 se modificó en el disco desde que se abrió o se guardó por última vez.</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="68"/>
+        <location filename="../ui/mainwindow.cpp" line="69"/>
         <source>Overwrite those changes with this case? The file on disk is kept as %1.</source>
         <translation>¿Sobrescribir esos cambios con este caso? El archivo del disco se conserva como %1.</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="72"/>
+        <location filename="../ui/mainwindow.cpp" line="73"/>
         <source>&amp;Overwrite</source>
         <translation>&amp;Sobrescribir</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="100"/>
+        <location filename="../ui/mainwindow.cpp" line="101"/>
         <source>Pedestrian</source>
         <translation>Peatón</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="102"/>
+        <location filename="../ui/mainwindow.cpp" line="103"/>
         <source>EDR</source>
         <translation>EDR</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="215"/>
+        <location filename="../ui/mainwindow.cpp" line="216"/>
         <source>&amp;New Pedestrian Case</source>
         <translation>&amp;Nuevo caso de peatón</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="218"/>
-        <location filename="../ui/mainwindow.cpp" line="310"/>
+        <location filename="../ui/mainwindow.cpp" line="219"/>
+        <location filename="../ui/mainwindow.cpp" line="312"/>
         <source>New</source>
         <translation>Nuevo</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="221"/>
+        <location filename="../ui/mainwindow.cpp" line="222"/>
         <source>&amp;Open…</source>
         <translation>&amp;Abrir…</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="222"/>
+        <location filename="../ui/mainwindow.cpp" line="223"/>
         <source>&amp;Save</source>
         <translation>&amp;Guardar</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="223"/>
+        <location filename="../ui/mainwindow.cpp" line="224"/>
         <source>Save &amp;As…</source>
         <translation>Guardar &amp;como…</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="232"/>
+        <location filename="../ui/mainwindow.cpp" line="233"/>
         <source>Re&amp;vert</source>
         <translation>&amp;Revertir</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="233"/>
+        <location filename="../ui/mainwindow.cpp" line="234"/>
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="235"/>
+        <location filename="../ui/mainwindow.cpp" line="236"/>
         <source>&amp;Export Report as PDF…</source>
         <translation>&amp;Exportar informe como PDF…</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="236"/>
+        <location filename="../ui/mainwindow.cpp" line="237"/>
         <source>&amp;Print…</source>
         <translation>&amp;Imprimir…</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="248"/>
+        <location filename="../ui/mainwindow.cpp" line="249"/>
         <source>Open &amp;Recent</source>
         <translation>Abrir recien&amp;te</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="260"/>
+        <location filename="../ui/mainwindow.cpp" line="261"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="261"/>
+        <location filename="../ui/mainwindow.cpp" line="262"/>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="263"/>
+        <location filename="../ui/mainwindow.cpp" line="264"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="268"/>
+        <location filename="../ui/mainwindow.cpp" line="269"/>
         <source>Case &amp;Details…</source>
         <translation>Datos del ca&amp;so…</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="272"/>
+        <location filename="../ui/mainwindow.cpp" line="273"/>
         <source>&amp;Settings…</source>
         <translation>&amp;Configuración…</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="274"/>
+        <location filename="../ui/mainwindow.cpp" line="275"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="276"/>
+        <location filename="../ui/mainwindow.cpp" line="277"/>
         <source>&amp;Imperial units</source>
         <translation>Unidades a&amp;nglosajonas</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="277"/>
+        <location filename="../ui/mainwindow.cpp" line="278"/>
         <source>&amp;Metric units</source>
         <translation>Unidades &amp;métricas</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="216"/>
+        <location filename="../ui/mainwindow.cpp" line="217"/>
         <source>New E&amp;DR Case</source>
         <translation>Nuevo caso E&amp;DR</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="238"/>
+        <location filename="../ui/mainwindow.cpp" line="239"/>
         <source>Print Previe&amp;w…</source>
         <translation>&amp;Vista previa de impresión…</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="242"/>
+        <location filename="../ui/mainwindow.cpp" line="243"/>
         <source>Open E&amp;xample</source>
         <translation>Abrir e&amp;jemplo</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="291"/>
+        <location filename="../ui/mainwindow.cpp" line="292"/>
         <source>&amp;Zoom In</source>
         <translation>&amp;Acercar</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="293"/>
+        <location filename="../ui/mainwindow.cpp" line="294"/>
         <source>Zoom &amp;Out</source>
         <translation>A&amp;lejar</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="294"/>
+        <location filename="../ui/mainwindow.cpp" line="295"/>
         <source>&amp;Fit Scene to View</source>
         <translation>A&amp;justar escena a la vista</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="303"/>
+        <location filename="../ui/mainwindow.cpp" line="304"/>
         <source>&amp;Reset Layout</source>
         <translation>&amp;Restablecer disposición</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="305"/>
+        <location filename="../ui/mainwindow.cpp" line="306"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="306"/>
+        <location filename="../ui/mainwindow.cpp" line="307"/>
         <source>&amp;Manual</source>
         <translation>&amp;Manual</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="307"/>
+        <location filename="../ui/mainwindow.cpp" line="308"/>
+        <source>&amp;Training Gallery...</source>
+        <translation>&amp;Galería de ejercicios…</translation>
+    </message>
+    <message>
+        <location filename="../ui/mainwindow.cpp" line="309"/>
         <source>&amp;About Trajecta</source>
         <translation>&amp;Acerca de Trajecta</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="353"/>
+        <location filename="../ui/mainwindow.cpp" line="355"/>
         <source>Example</source>
         <translation>Ejemplo</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="356"/>
+        <location filename="../ui/mainwindow.cpp" line="358"/>
         <source>Opened the bundled example %1</source>
         <translation>Abierto el ejemplo incluido %1</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="365"/>
-        <location filename="../ui/mainwindow.cpp" line="470"/>
+        <location filename="../ui/mainwindow.cpp" line="367"/>
+        <location filename="../ui/mainwindow.cpp" line="472"/>
         <source>Open case</source>
         <translation>Abrir caso</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="372"/>
+        <location filename="../ui/mainwindow.cpp" line="374"/>
         <source>Opened %1</source>
         <translation>Abierto %1</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="378"/>
+        <location filename="../ui/mainwindow.cpp" line="380"/>
         <source>%1[*] — Trajecta</source>
         <translation>%1[*] — Trajecta</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="416"/>
+        <location filename="../ui/mainwindow.cpp" line="418"/>
         <source>Unsaved changes</source>
         <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="417"/>
+        <location filename="../ui/mainwindow.cpp" line="419"/>
         <source>%1 has unsaved changes. Save them?</source>
         <translation>%1 tiene cambios sin guardar. ¿Guardarlos?</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="432"/>
-        <location filename="../ui/mainwindow.cpp" line="457"/>
+        <location filename="../ui/mainwindow.cpp" line="434"/>
+        <location filename="../ui/mainwindow.cpp" line="459"/>
         <source>Save case</source>
         <translation>Guardar caso</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="435"/>
+        <location filename="../ui/mainwindow.cpp" line="437"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="447"/>
+        <location filename="../ui/mainwindow.cpp" line="449"/>
         <source>Save case as</source>
         <translation>Guardar caso como</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="447"/>
-        <location filename="../ui/mainwindow.cpp" line="471"/>
+        <location filename="../ui/mainwindow.cpp" line="449"/>
+        <location filename="../ui/mainwindow.cpp" line="473"/>
         <source>Trajecta cases (*.trajecta.json);;JSON (*.json)</source>
         <translation>Casos de Trajecta (*.trajecta.json);;JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="482"/>
-        <location filename="../ui/mainwindow.cpp" line="488"/>
+        <location filename="../ui/mainwindow.cpp" line="484"/>
+        <location filename="../ui/mainwindow.cpp" line="490"/>
         <source>Revert</source>
         <translation>Revertir</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="483"/>
+        <location filename="../ui/mainwindow.cpp" line="485"/>
         <source>Discard every change since %1 was last saved?</source>
         <translation>¿Descartar todos los cambios desde la última vez que se guardó %1?</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="509"/>
+        <location filename="../ui/mainwindow.cpp" line="511"/>
         <source>The case has no pedestrian analysis.</source>
         <translation>El caso no tiene análisis de peatón.</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="510"/>
+        <location filename="../ui/mainwindow.cpp" line="512"/>
         <source>The case has no EDR analysis.</source>
         <translation>El caso no tiene análisis EDR.</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="575"/>
+        <location filename="../ui/mainwindow.cpp" line="577"/>
         <source>Export Report as PDF</source>
         <translation>Exportar informe como PDF</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="576"/>
+        <location filename="../ui/mainwindow.cpp" line="578"/>
         <source>PDF files (*.pdf)</source>
         <translation>Archivos PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="581"/>
+        <location filename="../ui/mainwindow.cpp" line="583"/>
         <source>Report written to %1</source>
         <translation>Informe escrito en %1</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="583"/>
+        <location filename="../ui/mainwindow.cpp" line="585"/>
         <source>Export Report</source>
         <translation>Exportar informe</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="592"/>
-        <location filename="../ui/mainwindow.cpp" line="600"/>
+        <location filename="../ui/mainwindow.cpp" line="594"/>
+        <location filename="../ui/mainwindow.cpp" line="602"/>
         <source>Print Report</source>
         <translation>Imprimir informe</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="600"/>
+        <location filename="../ui/mainwindow.cpp" line="602"/>
         <source>The printer could not be started.</source>
         <translation>No se pudo iniciar la impresora.</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="620"/>
+        <location filename="../ui/mainwindow.cpp" line="622"/>
         <source>case</source>
         <translation>caso</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="642"/>
+        <location filename="../ui/mainwindow.cpp" line="644"/>
         <source>Case Details</source>
         <translation>Datos del caso</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="648"/>
+        <location filename="../ui/mainwindow.cpp" line="650"/>
         <source>YYYY-MM-DD</source>
         <translation>AAAA-MM-DD</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="651"/>
+        <location filename="../ui/mainwindow.cpp" line="653"/>
         <source>&amp;Title:</source>
         <translation>&amp;Título:</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="652"/>
+        <location filename="../ui/mainwindow.cpp" line="654"/>
         <source>&amp;Investigator:</source>
         <translation>&amp;Investigador:</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="653"/>
+        <location filename="../ui/mainwindow.cpp" line="655"/>
         <source>&amp;Date:</source>
         <translation>&amp;Fecha:</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="654"/>
+        <location filename="../ui/mainwindow.cpp" line="656"/>
         <source>&amp;Notes:</source>
         <translation>&amp;Notas:</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="676"/>
+        <location filename="../ui/mainwindow.cpp" line="678"/>
         <source>Trajecta Manual</source>
         <translation>Manual de Trajecta</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="695"/>
+        <location filename="../ui/mainwindow.cpp" line="697"/>
         <source>Print Preview</source>
         <translation>Vista previa de impresión</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="738"/>
-        <location filename="../ui/mainwindow.cpp" line="762"/>
+        <location filename="../ui/mainwindow.cpp" line="740"/>
+        <location filename="../ui/mainwindow.cpp" line="764"/>
         <source>Recover unsaved work</source>
         <translation>Recuperar el trabajo sin guardar</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="739"/>
+        <location filename="../ui/mainwindow.cpp" line="741"/>
         <source>Trajecta did not close normally. Unsaved changes to %1 were kept on %2.</source>
         <translation>Trajecta no se cerró correctamente. Los cambios sin guardar de %1 se conservaron el %2.</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="745"/>
+        <location filename="../ui/mainwindow.cpp" line="747"/>
         <source>Recover them, or discard them for good?</source>
         <translation>¿Recuperarlos o descartarlos definitivamente?</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="746"/>
+        <location filename="../ui/mainwindow.cpp" line="748"/>
         <source>&amp;Recover</source>
         <translation>&amp;Recuperar</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="748"/>
+        <location filename="../ui/mainwindow.cpp" line="750"/>
         <source>&amp;Discard</source>
         <translation>&amp;Descartar</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="750"/>
+        <location filename="../ui/mainwindow.cpp" line="752"/>
         <source>&amp;Later</source>
         <translation>&amp;Más tarde</translation>
     </message>
     <message>
-        <location filename="../ui/mainwindow.cpp" line="771"/>
+        <location filename="../ui/mainwindow.cpp" line="773"/>
         <source>Recovered the unsaved changes to %1</source>
         <translation>Recuperados los cambios sin guardar de %1</translation>
     </message>
@@ -3133,37 +3289,37 @@
 <context>
     <name>trajecta::ui::ParameterPanel</name>
     <message>
-        <location filename="../ui/panels/parameterpanel.cpp" line="41"/>
+        <location filename="../ui/panels/parameterpanel.cpp" line="42"/>
         <source>Wrap</source>
         <translation>Envolvimiento (wrap)</translation>
     </message>
     <message>
-        <location filename="../ui/panels/parameterpanel.cpp" line="42"/>
+        <location filename="../ui/panels/parameterpanel.cpp" line="43"/>
         <source>Forward projection</source>
         <translation>Proyección frontal</translation>
     </message>
     <message>
-        <location filename="../ui/panels/parameterpanel.cpp" line="44"/>
+        <location filename="../ui/panels/parameterpanel.cpp" line="45"/>
         <source>Vaulted rider</source>
         <translation>Motorista proyectado por encima</translation>
     </message>
     <message>
-        <location filename="../ui/panels/parameterpanel.cpp" line="45"/>
+        <location filename="../ui/panels/parameterpanel.cpp" line="46"/>
         <source>Impact type</source>
         <translation>Tipo de impacto</translation>
     </message>
     <message>
-        <location filename="../ui/panels/parameterpanel.cpp" line="47"/>
+        <location filename="../ui/panels/parameterpanel.cpp" line="48"/>
         <source>Wrap: the torso wraps onto the hood before launch. Forward projection: a blunt or high front (or a child) launches the pedestrian about parallel to the road. Vaulted rider: a motorcycle rider vaulted over a car (x_L = 0, alpha = 1, mu = f_p, the car ignored); the speed found is a lower bound.</source>
         <translation>Envolvimiento: el torso se envuelve sobre el capó antes del lanzamiento. Proyección frontal: un frontal romo o alto (o un niño) lanza al peatón aproximadamente paralelo a la calzada. Motorista proyectado por encima: un motorista proyectado por encima de un turismo (x_L = 0, alpha = 1, mu = f_p, sin tener en cuenta el turismo); la velocidad hallada es un límite inferior.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/parameterpanel.cpp" line="51"/>
+        <location filename="../ui/panels/parameterpanel.cpp" line="52"/>
         <source>Impact &amp;type:</source>
         <translation>&amp;Tipo de impacto:</translation>
     </message>
     <message>
-        <location filename="../ui/panels/parameterpanel.cpp" line="93"/>
+        <location filename="../ui/panels/parameterpanel.cpp" line="94"/>
         <source>&amp;Measured evidence</source>
         <translation>Evidencia &amp;medida</translation>
     </message>
@@ -3324,32 +3480,32 @@
     </message>
     <message>
         <location filename="../ui/report/pedestriansection.cpp" line="264"/>
-        <location filename="../ui/report/pedestriansection.cpp" line="295"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="296"/>
         <source>Symbol</source>
         <translation>Símbolo</translation>
     </message>
     <message>
         <location filename="../ui/report/pedestriansection.cpp" line="264"/>
-        <location filename="../ui/report/pedestriansection.cpp" line="618"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="620"/>
         <source>Input</source>
         <translation>Entrada</translation>
     </message>
     <message>
         <location filename="../ui/report/pedestriansection.cpp" line="264"/>
-        <location filename="../ui/report/pedestriansection.cpp" line="510"/>
-        <location filename="../ui/report/pedestriansection.cpp" line="544"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="512"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="546"/>
         <source>Value</source>
         <translation>Valor</translation>
     </message>
     <message>
         <location filename="../ui/report/pedestriansection.cpp" line="264"/>
-        <location filename="../ui/report/pedestriansection.cpp" line="562"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="564"/>
         <source>Uncertainty</source>
         <translation>Incertidumbre</translation>
     </message>
     <message>
         <location filename="../ui/report/pedestriansection.cpp" line="264"/>
-        <location filename="../ui/report/pedestriansection.cpp" line="376"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="378"/>
         <source>Note</source>
         <translation>Nota</translation>
     </message>
@@ -3359,338 +3515,338 @@
         <translation>falta</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="286"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="287"/>
         <source>Outputs</source>
         <translation>Salidas</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="289"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="290"/>
         <source>The best-estimate inputs cannot be evaluated: %1</source>
         <translation>Las entradas de la mejor estimación no se pueden evaluar: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="290"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="291"/>
         <source>an input is missing</source>
         <translation>falta una entrada</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="295"/>
-        <location filename="../ui/report/pedestriansection.cpp" line="398"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="296"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="400"/>
         <source>Output</source>
         <translation>Salida</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="295"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="296"/>
         <source>Model</source>
         <translation>Modelo</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="295"/>
-        <location filename="../ui/report/pedestriansection.cpp" line="398"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="296"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="400"/>
         <source>Measured</source>
         <translation>Medido</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="295"/>
-        <location filename="../ui/report/pedestriansection.cpp" line="398"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="296"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="400"/>
         <source>Residual</source>
         <translation>Residuo</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="315"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="317"/>
         <source>Figures</source>
         <translation>Figuras</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="317"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="319"/>
         <source>No figures: the model cannot be evaluated at the best-estimate inputs.</source>
         <translation>Sin figuras: el modelo no se puede evaluar con las entradas de la mejor estimación.</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="321"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="323"/>
         <source>Figure %1. The scene to scale: vehicle at first contact, separation and rest; the pedestrian&apos;s CG path through contact, flight and slide; measured rest positions and dimensions.</source>
         <translation>Figura %1. La escena a escala: vehículo en el primer contacto, la separación y la posición final; trayectoria del CG del peatón durante el contacto, el vuelo y el deslizamiento; posiciones finales y cotas medidas.</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="326"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="328"/>
         <source>Figure %1. Throw distance against impact speed: the Han-Brach curve at the case&apos;s inputs with the 5-95 % band from their uncertainties, Type I (Wood, Searle) curves, the inputs&apos; point and the measured throw distance.</source>
         <translation>Figura %1. Distancia de proyección frente a velocidad de impacto: la curva de Han-Brach con las entradas del caso y la banda del 5–95 % debida a sus incertidumbres, las curvas de tipo I (Wood, Searle), el punto de las entradas y la distancia de proyección medida.</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="332"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="334"/>
         <source>Figure %1. Pedestrian CG height and distance along the road against time, with the vehicle front&apos;s position and the measured times.</source>
         <translation>Figura %1. Altura del CG del peatón y distancia a lo largo de la vía frente al tiempo, con la posición del frontal del vehículo y los tiempos medidos.</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="343"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="345"/>
         <source>Fit to the evidence</source>
         <translation>Ajuste a la evidencia</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="349"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="351"/>
         <source>Status: %1. Q = %2 (distances in feet, times in seconds).</source>
         <translation>Estado: %1. Q = %2 (distancias en pies, tiempos en segundos).</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="356"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="358"/>
         <source>Determination: profile: each parameter held on a grid over its bounds with the others re-fitted; its range is where Q &lt;= Qmin + %1. Std. error: linearised from the Jacobian of the weighted residuals (pseudo-inverse of J^T J).</source>
         <translation>Determinación: perfil: cada parámetro se fija en una malla sobre sus límites y los demás se reajustan; su rango es donde Q &lt;= Qmin + %1. Error est.: linealizado a partir del jacobiano de los residuos ponderados (pseudoinversa de J^T J).</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="360"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="362"/>
         <source>Condition number of the fit: %1</source>
         <translation>Número de condición del ajuste: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="363"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="365"/>
         <source>The output limits are not all satisfied.</source>
         <translation>No se cumplen todos los límites de las salidas.</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="375"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="377"/>
         <source>Parameter</source>
         <translation>Parámetro</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="375"/>
-        <location filename="../ui/report/pedestriansection.cpp" line="398"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="377"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="400"/>
         <source>Fitted</source>
         <translation>Ajustado</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="375"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="377"/>
         <source>Bounds</source>
         <translation>Límites</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="375"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="377"/>
         <source>Profile range</source>
         <translation>Rango del perfil</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="376"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="378"/>
         <source>Std. error</source>
         <translation>Error est.</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="376"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="378"/>
         <source>Determined</source>
         <translation>Determinado</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="398"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="400"/>
         <source>Weight</source>
         <translation>Peso</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="399"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="401"/>
         <source>Contribution to Q</source>
         <translation>Contribución a Q</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="414"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="416"/>
         <source>Solve</source>
         <translation>Resolución</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="424"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="426"/>
         <source>Status: %1</source>
         <translation>Estado: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="425"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="427"/>
         <source>Target: %1 = %2</source>
         <translation>Objetivo: %1 = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="429"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="431"/>
         <source>Solved %1 = %2</source>
         <translation>Resuelto %1 = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="436"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="438"/>
         <source>All roots in the bracket: %1</source>
         <translation>Todas las raíces del intervalo: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="438"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="440"/>
         <source>Search bracket: %1 – %2</source>
         <translation>Intervalo de búsqueda: %1 – %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="466"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="468"/>
         <source>D. P. Wood, C. K. Simms, &quot;A hybrid model for pedestrian impact and projection&quot;, Int. J. Crashworthiness 5(4), 2000: V = c_W sqrt(s_p), c_W = %1 %5 per sqrt(%6) (minimum / mean / maximum; as published, s_p = %2 gives %3 %4)</source>
         <translation>D. P. Wood, C. K. Simms, &quot;A hybrid model for pedestrian impact and projection&quot;, Int. J. Crashworthiness 5(4), 2000: V = c_W sqrt(s_p), c_W = %1 %5 por sqrt(%6) (mínimo / media / máximo; según lo publicado, s_p = %2 da %3 %4)</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="483"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="485"/>
         <source>Type I checks (empirical throw-distance formulas)</source>
         <translation>Comprobaciones de tipo I (fórmulas empíricas de distancia de proyección)</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="484"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="486"/>
         <source>Throw distance s_p = %1 (%2), pedestrian-ground friction μ = %3, CG height change H = %4.</source>
         <translation>Distancia de proyección s_p = %1 (%2), rozamiento peatón-suelo μ = %3, cambio de altura del CG H = %4.</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="488"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="490"/>
         <source>Formula</source>
         <translation>Fórmula</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="488"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="490"/>
         <source>Impact speed</source>
         <translation>Velocidad de impacto</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="488"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="490"/>
         <source>Source</source>
         <translation>Fuente</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="492"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="494"/>
         <source>Han-Brach (this case&apos;s v_c0)</source>
         <translation>Han-Brach (v_c0 de este caso)</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="493"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="495"/>
         <source>I. Han and R. M. Brach, SAE 2001-01-0898</source>
         <translation>I. Han y R. M. Brach, SAE 2001-01-0898</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="503"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="505"/>
         <source>Point of impact from the recorded speed</source>
         <translation>Punto de impacto a partir de la velocidad registrada</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="510"/>
-        <location filename="../ui/report/pedestriansection.cpp" line="544"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="512"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="546"/>
         <source>Quantity</source>
         <translation>Magnitud</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="512"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="514"/>
         <source>Impact speed v_c0 (from the %1)</source>
         <translation>Velocidad de impacto v_c0 (de %1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="514"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="516"/>
         <source>Throw distance s_p at that speed</source>
         <translation>Distancia de proyección s_p a esa velocidad</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="515"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="517"/>
         <source>Pedestrian rest position</source>
         <translation>Posición final del peatón</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="516"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="518"/>
         <source>Impact position</source>
         <translation>Posición del impacto</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="518"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="520"/>
         <source>Vehicle travel to rest s_c</source>
         <translation>Recorrido del vehículo hasta la posición final s_c</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="519"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="521"/>
         <source>Vehicle rest position</source>
         <translation>Posición final del vehículo</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="522"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="524"/>
         <source>Vehicle delta-V by momentum</source>
         <translation>Delta-V del vehículo por cantidad de movimiento</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="524"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="526"/>
         <source>Recorded delta-V</source>
         <translation>Delta-V registrado</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="525"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="527"/>
         <source>Difference (momentum - recorded)</source>
         <translation>Diferencia (cantidad de movimiento - registrado)</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="539"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="541"/>
         <source>Skid to impact</source>
         <translation>Huella de frenado hasta el impacto</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="545"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="547"/>
         <source>Skid length L</source>
         <translation>Longitud de la huella de frenado L</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="546"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="548"/>
         <source>Drag factor f</source>
         <translation>Factor de arrastre f</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="548"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="550"/>
         <source>Impact speed (from the %1)</source>
         <translation>Velocidad de impacto (de %1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="550"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="552"/>
         <source>Speed at the start of the skid (a lower bound)</source>
         <translation>Velocidad al inicio de la huella de frenado (límite inferior)</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="551"/>
-        <location filename="../ui/report/pedestriansection.cpp" line="740"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="553"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="742"/>
         <source>Speed at the start of the skid</source>
         <translation>Velocidad al inicio de la huella de frenado</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="577"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="579"/>
         <source>Monte Carlo of %1</source>
         <translation>Monte Carlo de %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="584"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="586"/>
         <source>Best</source>
         <translation>Mejor</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="584"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="586"/>
         <source>Min</source>
         <translation>Mín</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="584"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="586"/>
         <source>p05</source>
         <translation>p05</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="584"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="586"/>
         <source>p50</source>
         <translation>p50</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="584"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="586"/>
         <source>p95</source>
         <translation>p95</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="584"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="586"/>
         <source>Max</source>
         <translation>Máx</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="584"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="586"/>
         <source>Mean</source>
         <translation>Media</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="584"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="586"/>
         <source>SD</source>
         <translation>Desv.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/pedestriansection.cpp" line="594"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="596"/>
         <source>%n samples drawn (seed %1), %2 valid, %3 outside the model&apos;s domain. 95 % confidence of the percentiles: p05 %4 – %5, p95 %6 – %7.</source>
         <translation>
             <numerusform>%n muestra extraída (semilla %1), %2 válidas, %3 fuera del dominio del modelo. Confianza del 95 % de los percentiles: p05 %4 – %5, p95 %6 – %7.</numerusform>
@@ -3698,138 +3854,138 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="604"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="606"/>
         <source>Figure %1. Monte Carlo distribution of %2 with the best estimate, the 5th, 50th and 95th percentiles and the range.</source>
         <translation>Figura %1. Distribución de Monte Carlo de %2 con la mejor estimación, los percentiles 5, 50 y 95 y el rango.</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="615"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="617"/>
         <source>Tornado: %1 at each input&apos;s low and high end, the others at their best estimates (best %2)</source>
         <translation>Tornado: %1 en los extremos inferior y superior de cada entrada, las demás en su mejor estimación (mejor %2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="618"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="620"/>
         <source>Low</source>
         <translation>Inferior</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="618"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="620"/>
         <source>High</source>
         <translation>Superior</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="618"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="620"/>
         <source>%1 at low</source>
         <translation>%1 en el inferior</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="619"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="621"/>
         <source>%1 at high</source>
         <translation>%1 en el superior</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="619"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="621"/>
         <source>Swing</source>
         <translation>Variación</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="629"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="631"/>
         <source>Figure %1. Tornado diagram of %2: each bar spans %2 from the best estimate to its value at the input&apos;s low or high end; the line is the best estimate.</source>
         <translation>Figura %1. Diagrama de tornado de %2: cada barra abarca %2 desde la mejor estimación hasta su valor en el extremo inferior o superior de la entrada; la línea es la mejor estimación.</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="656"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="658"/>
         <source>fit: </source>
         <translation>ajuste: </translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="667"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="669"/>
         <source>solve: </source>
         <translation>resolución: </translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="669"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="671"/>
         <source>uncertainty: </source>
         <translation>incertidumbre: </translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="691"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="693"/>
         <source>below the range of the Type I formulas</source>
         <translation>por debajo del rango de las fórmulas de tipo I</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="692"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="694"/>
         <source>above the range of the Type I formulas</source>
         <translation>por encima del rango de las fórmulas de tipo I</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="693"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="695"/>
         <source>inside the range of the Type I formulas</source>
         <translation>dentro del rango de las fórmulas de tipo I</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="694"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="696"/>
         <source>Type II against Type I: the Han-Brach impact speed %1 lies %2, %3 to %4, at the throw distance s_p = %5 (%6). The Type I formulas describe the scatter of test populations; the Han-Brach model is this case&apos;s.</source>
         <translation>Tipo II frente a tipo I: la velocidad de impacto de Han-Brach %1 está %2, de %3 a %4, con la distancia de proyección s_p = %5 (%6). Las fórmulas de tipo I describen la dispersión de series de ensayos; el modelo de Han-Brach es el de este caso.</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="704"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="706"/>
         <source>Pedestrian impact speed</source>
         <translation>Velocidad de impacto del peatón</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="705"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="707"/>
         <source>Method</source>
         <translation>Método</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="705"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="707"/>
         <source>Best estimate</source>
         <translation>Mejor estimación</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="705"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="707"/>
         <source>Range</source>
         <translation>Rango</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="705"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="707"/>
         <source>From</source>
         <translation>De</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="718"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="720"/>
         <source>%1: %2 – %3</source>
         <translation>%1: %2 – %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="725"/>
-        <location filename="../ui/report/pedestriansection.cpp" line="736"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="727"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="738"/>
         <source>p05 – p95</source>
         <translation>p05 – p95</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="729"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="731"/>
         <source>profile</source>
         <translation>perfil</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="730"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="732"/>
         <source>Han-Brach (Type II) v_c0</source>
         <translation>Han-Brach (tipo II) v_c0</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="731"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="733"/>
         <source>the case&apos;s input</source>
         <translation>la entrada del caso</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="734"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="736"/>
         <source>Han-Brach Monte Carlo of %1</source>
         <translation>Monte Carlo de Han-Brach de %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/pedestriansection.cpp" line="737"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="739"/>
         <source>%n samples, seed %1</source>
         <translation>
             <numerusform>%n muestra, semilla %1</numerusform>
@@ -3837,32 +3993,32 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="739"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="741"/>
         <source>Speed at the start of the skid (lower bound)</source>
         <translation>Velocidad al inicio de la huella de frenado (límite inferior)</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="741"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="743"/>
         <source>skid to impact</source>
         <translation>huella de frenado hasta el impacto</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="745"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="747"/>
         <source>Type I: %1</source>
         <translation>Tipo I: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="746"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="748"/>
         <source>s_p = %1</source>
         <translation>s_p = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="758"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="760"/>
         <source>Warnings</source>
         <translation>Advertencias</translation>
     </message>
     <message>
-        <location filename="../ui/report/pedestriansection.cpp" line="761"/>
+        <location filename="../ui/report/pedestriansection.cpp" line="763"/>
         <source>None: the inputs are inside the published validation ranges and no evidence breaks an assumption.</source>
         <translation>Ninguna: las entradas están dentro de los rangos de validación publicados y ninguna evidencia contradice una hipótesis.</translation>
     </message>
@@ -4401,62 +4557,62 @@
 <context>
     <name>trajecta::ui::ResultsPanel</name>
     <message>
-        <location filename="../ui/panels/resultspanel.cpp" line="32"/>
+        <location filename="../ui/panels/resultspanel.cpp" line="33"/>
         <source>Symbol</source>
         <translation>Símbolo</translation>
     </message>
     <message>
-        <location filename="../ui/panels/resultspanel.cpp" line="32"/>
+        <location filename="../ui/panels/resultspanel.cpp" line="33"/>
         <source>Output</source>
         <translation>Salida</translation>
     </message>
     <message>
-        <location filename="../ui/panels/resultspanel.cpp" line="32"/>
+        <location filename="../ui/panels/resultspanel.cpp" line="33"/>
         <source>Model</source>
         <translation>Modelo</translation>
     </message>
     <message>
-        <location filename="../ui/panels/resultspanel.cpp" line="32"/>
+        <location filename="../ui/panels/resultspanel.cpp" line="33"/>
         <source>Measured</source>
         <translation>Medido</translation>
     </message>
     <message>
-        <location filename="../ui/panels/resultspanel.cpp" line="32"/>
+        <location filename="../ui/panels/resultspanel.cpp" line="33"/>
         <source>Residual</source>
         <translation>Residuo</translation>
     </message>
     <message>
-        <location filename="../ui/panels/resultspanel.cpp" line="45"/>
+        <location filename="../ui/panels/resultspanel.cpp" line="46"/>
         <source>Model outputs</source>
         <translation>Resultados del modelo</translation>
     </message>
     <message>
-        <location filename="../ui/panels/resultspanel.cpp" line="67"/>
+        <location filename="../ui/panels/resultspanel.cpp" line="68"/>
         <source>&amp;Warnings</source>
         <translation>&amp;Advertencias</translation>
     </message>
     <message>
-        <location filename="../ui/panels/resultspanel.cpp" line="71"/>
+        <location filename="../ui/panels/resultspanel.cpp" line="72"/>
         <source>Warnings</source>
         <translation>Advertencias</translation>
     </message>
     <message>
-        <location filename="../ui/panels/resultspanel.cpp" line="113"/>
+        <location filename="../ui/panels/resultspanel.cpp" line="114"/>
         <source>The full analysis (fit, solve, checks), as trajecta-cli run computes it.</source>
         <translation>El análisis completo (ajuste, resolución, comprobaciones), tal como lo calcula trajecta-cli run.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/resultspanel.cpp" line="115"/>
+        <location filename="../ui/panels/resultspanel.cpp" line="116"/>
         <source>Live: the forward outputs and their checks. Run the fit or the solve for the full analysis.</source>
         <translation>En vivo: los resultados directos y sus comprobaciones. Ejecute el ajuste o la resolución para el análisis completo.</translation>
     </message>
     <message>
-        <location filename="../ui/panels/resultspanel.cpp" line="126"/>
+        <location filename="../ui/panels/resultspanel.cpp" line="127"/>
         <source>%1 %2 at %3</source>
         <translation>%1 %2 en %3</translation>
     </message>
     <message>
-        <location filename="../ui/panels/resultspanel.cpp" line="137"/>
+        <location filename="../ui/panels/resultspanel.cpp" line="138"/>
         <source>No warnings: every input lies inside the validated ranges.</source>
         <translation>Sin advertencias: todas las entradas están dentro de los rangos validados.</translation>
     </message>
@@ -4789,6 +4945,124 @@ La cantidad de movimiento da un delta-V del vehículo de %1; compárelo con el d
     </message>
 </context>
 <context>
+    <name>trajecta::ui::TaskPanel</name>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="33"/>
+        <source>Task %1</source>
+        <translation>Tarea %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="42"/>
+        <source>a number</source>
+        <translation>un número</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="42"/>
+        <source>answer in %1</source>
+        <translation>respuesta en %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="47"/>
+        <source>Check</source>
+        <translation>Comprobar</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="47"/>
+        <source>Hint</source>
+        <translation>Pista</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="48"/>
+        <source>Reveal</source>
+        <translation>Mostrar</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="72"/>
+        <source>Export Score...</source>
+        <translation>Exportar puntuación…</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="129"/>
+        <source>Type an answer first.</source>
+        <translation>Escriba primero una respuesta.</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="130"/>
+        <source>Cannot read the answer: %1</source>
+        <translation>No se puede leer la respuesta: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="135"/>
+        <location filename="../ui/training/taskpanel.cpp" line="167"/>
+        <source>This exercise cannot be graded here: %1</source>
+        <translation>Este ejercicio no se puede calificar aquí: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="142"/>
+        <source>Correct.</source>
+        <translation>Correcto.</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="143"/>
+        <source>Not within the tolerance. Check your method, or ask for a hint.</source>
+        <translation>Fuera de la tolerancia. Revise su método o pida una pista.</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="152"/>
+        <source>This task has no hints.</source>
+        <translation>Esta tarea no tiene pistas.</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="152"/>
+        <source>No more hints.</source>
+        <translation>No hay más pistas.</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="158"/>
+        <source>Hint %1: %2</source>
+        <translation>Pista %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="172"/>
+        <source>Expected (the model&apos;s answer): %1</source>
+        <translation>Esperado (respuesta del modelo): %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="174"/>
+        <source>Measured truth: %1 (%2)</source>
+        <translation>Valor real medido: %1 (%2)</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/training/taskpanel.cpp" line="198"/>
+        <source>%n task(s)</source>
+        <translation>
+            <numerusform>%n tarea</numerusform>
+            <numerusform>%n tareas</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="202"/>
+        <source>Score: %1 of %2 correct</source>
+        <translation>Puntuación: %1 de %2 correctas</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="229"/>
+        <location filename="../ui/training/taskpanel.cpp" line="234"/>
+        <source>Export Score</source>
+        <translation>Exportar puntuación</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="229"/>
+        <source>Score (*.json)</source>
+        <translation>Puntuación (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/taskpanel.cpp" line="234"/>
+        <source>Cannot write %1: %2</source>
+        <translation>No se puede escribir %1: %2</translation>
+    </message>
+</context>
+<context>
     <name>trajecta::ui::ThrowPlot</name>
     <message>
         <location filename="../ui/views/throwplot.cpp" line="17"/>
@@ -4855,6 +5129,49 @@ La cantidad de movimiento da un delta-V del vehículo de %1; compárelo con el d
         <location filename="../ui/views/tornadoview.cpp" line="40"/>
         <source>%1 at %2: %3 = %4; at %5: %3 = %6</source>
         <translation>%1 en %2: %3 = %4; en %5: %3 = %6</translation>
+    </message>
+</context>
+<context>
+    <name>trajecta::ui::TrainingGallery</name>
+    <message>
+        <location filename="../ui/training/traininggallery.cpp" line="27"/>
+        <source>introductory</source>
+        <translation>inicial</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/traininggallery.cpp" line="29"/>
+        <source>intermediate</source>
+        <translation>intermedio</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/traininggallery.cpp" line="30"/>
+        <source>advanced</source>
+        <translation>avanzado</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/traininggallery.cpp" line="61"/>
+        <location filename="../ui/training/traininggallery.cpp" line="128"/>
+        <location filename="../ui/training/traininggallery.cpp" line="133"/>
+        <location filename="../ui/training/traininggallery.cpp" line="138"/>
+        <source>Training Gallery</source>
+        <translation>Galería de ejercicios</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/traininggallery.cpp" line="63"/>
+        <source>Exercises on instrumented crash tests with published data. Opening one starts student mode: the hidden inputs are not in the case you work, and the task panel grades your answers against the model and shows the measured truth.</source>
+        <translation>Ejercicios sobre ensayos de choque instrumentados con datos publicados. Al abrir uno se inicia el modo estudiante: las entradas ocultas no están en el caso con el que trabaja, y el panel de tareas califica sus respuestas frente al modelo y muestra el valor real medido.</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/traininggallery.cpp" line="75"/>
+        <source>%1
+%2 - %3</source>
+        <translation>%1
+%2 - %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/training/traininggallery.cpp" line="134"/>
+        <source>Discard the unsaved changes of the open case?</source>
+        <translation>¿Descartar los cambios sin guardar del caso abierto?</translation>
     </message>
 </context>
 <context>
