@@ -5,8 +5,11 @@
 #include "units/regularfile.h"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -396,9 +399,49 @@ Case readDocument(JsonReader& r, const json& doc, const std::filesystem::path& b
     return c;
 }
 
+/// Decimals of the number that starts `text` ("57.25 ft/s": 2), -1 for none or an exponent.
+int enteredDecimals(const std::string& text)
+{
+    const std::size_t end = text.find_first_of(" \t");
+    const std::string number = text.substr(0, end);
+    if (number.find_first_of("eE") != std::string::npos)
+        return -1;
+    const std::size_t point = number.find('.');
+    return point == std::string::npos ? 0 : static_cast<int>(number.size() - point - 1);
+}
+
+/// `v` rounded for the file: to `decimals` (the precision the value was entered with) or to
+/// six significant digits, whichever keeps more, then in the shortest digits that read back
+/// to that rounded value.
+double roundForFile(double v, int decimals)
+{
+    if (v == 0.0 || !std::isfinite(v))
+        return v;
+    std::array<char, 64> buf{};
+    std::snprintf(buf.data(), buf.size(), "%.5e", v);
+    const double significant = std::strtod(buf.data(), nullptr);
+    if (decimals < 0)
+        return significant;
+    std::snprintf(buf.data(), buf.size(), "%.*f", std::min(decimals, 15), v);
+    const double entered = std::strtod(buf.data(), nullptr);
+    return std::abs(entered - v) < std::abs(significant - v) ? entered : significant;
+}
+
 ordered_json toOrdered(const Quantity& q)
 {
-    return ordered_json(toJson(q));
+    if (!q.text.empty() && q.si == q.textSi)
+        return ordered_json(toJson(q)); // as the user wrote it
+    if (q.unit.empty() && (q.jsonNumber || q.text.empty()))
+        return roundForFile(q.si, q.text.empty() ? -1 : enteredDecimals(q.text));
+    // A mass written as a weight ("2832 lb") goes back as a weight.
+    const UnitInfo& u = unitInfo(q.unit);
+    double si = q.si;
+    if (q.dimension == Dimension::Mass && u.dimension == Dimension::Force)
+        si *= kStandardGravity;
+    const double v =
+        roundForFile(fromSI(si, q.unit), q.text.empty() ? -1 : enteredDecimals(q.text));
+    const std::string number = formatNumber(v);
+    return q.unit.empty() ? number : number + " " + q.unit;
 }
 
 /// An uncertain quantity with "value" first, as users write it.
@@ -510,6 +553,10 @@ ordered_json pedestrianToJson(const PedestrianCase& pc)
 
 } // namespace
 
+namespace {
+std::map<std::string, bool> readLayout(const std::string& text);
+} // namespace
+
 Case readCase(const std::string& text, const std::string& fileName,
               const std::filesystem::path& baseDir)
 {
@@ -523,6 +570,7 @@ Case readCase(const std::string& text, const std::string& fileName,
     Case c = readDocument(r, doc, baseDir);
     r.throwIfProblems();
     c.baseDir = baseDir;
+    c.layout = readLayout(text);
     return c;
 }
 
@@ -548,6 +596,135 @@ std::vector<CaseProblem> checkCase(const std::string& text, const std::string& f
     }
     return {};
 }
+
+namespace {
+
+/// A scalar as JSON text. Invalid UTF-8 in program-made text is replaced, not thrown on:
+/// saving must not crash.
+std::string scalarText(const ordered_json& j)
+{
+    return j.dump(-1, ' ', false, ordered_json::error_handler_t::replace);
+}
+
+bool onlyScalars(const ordered_json& j)
+{
+    return std::all_of(j.begin(), j.end(),
+                       [](const ordered_json& v) { return !v.is_structured(); });
+}
+
+/// `j` on one line, with the spaces users type: {"mu": "fp"}, ["20 ft/s", "100 ft/s"].
+std::string oneLine(const ordered_json& j)
+{
+    if (!j.is_structured())
+        return scalarText(j);
+    std::string out(1, j.is_object() ? '{' : '[');
+    bool first = true;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        if (!first)
+            out += ", ";
+        first = false;
+        if (j.is_object())
+            out += scalarText(ordered_json(it.key())) + ": ";
+        out += oneLine(*it);
+    }
+    return out + (j.is_object() ? '}' : ']');
+}
+
+/// The JSON pointer token of a key ('~' and '/' escaped).
+std::string pointerToken(const std::string& key)
+{
+    std::string t;
+    for (char ch : key)
+        t += ch == '~' ? std::string("~0") : ch == '/' ? std::string("~1") : std::string(1, ch);
+    return t;
+}
+
+void writeLaidOut(const ordered_json& j, const std::string& pointer, int indent,
+                  const std::map<std::string, bool>& layout, std::string& out)
+{
+    if (!j.is_structured() || j.empty()) {
+        out += j.is_structured() ? (j.is_object() ? "{}" : "[]") : scalarText(j);
+        return;
+    }
+    const auto known = layout.find(pointer);
+    const std::string single = oneLine(j);
+    const bool compact = known != layout.end()
+                             ? known->second
+                             : !pointer.empty() && onlyScalars(j) && indent + single.size() <= 80;
+    if (compact) {
+        out += single;
+        return;
+    }
+    const std::string pad(static_cast<std::size_t>(indent + 2), ' ');
+    out += j.is_object() ? "{\n" : "[\n";
+    std::size_t i = 0;
+    for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+        out += pad;
+        std::string child = pointer + "/";
+        if (j.is_object()) {
+            out += scalarText(ordered_json(it.key())) + ": ";
+            child += pointerToken(it.key());
+        } else {
+            child += std::to_string(i);
+        }
+        writeLaidOut(*it, child, indent + 2, layout, out);
+        out += i + 1 < j.size() ? ",\n" : "\n";
+    }
+    out += std::string(static_cast<std::size_t>(indent), ' ') + (j.is_object() ? '}' : ']');
+}
+
+/// For each object and array of JSON `text` (valid: it has been parsed), whether it opens
+/// and closes on the same line.
+std::map<std::string, bool> readLayout(const std::string& text)
+{
+    struct Frame {
+        std::string pointer;
+        bool object;
+        std::size_t line;
+        std::size_t index = 0;
+        bool expectKey = true;
+        std::string key;
+    };
+    std::map<std::string, bool> layout;
+    std::vector<Frame> stack;
+    std::size_t line = 0;
+    const auto childPointer = [&]() -> std::string {
+        if (stack.empty())
+            return "";
+        const Frame& f = stack.back();
+        return f.pointer + "/" + (f.object ? pointerToken(f.key) : std::to_string(f.index));
+    };
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char ch = text[i];
+        if (ch == '\n') {
+            ++line;
+        } else if (ch == '"') {
+            std::string s;
+            for (++i; i < text.size() && text[i] != '"'; ++i) {
+                if (text[i] == '\\' && i + 1 < text.size())
+                    ++i; // an escape: its character is not the end (keys rarely hold one)
+                s += text[i];
+            }
+            if (!stack.empty() && stack.back().object && stack.back().expectKey) {
+                stack.back().key = s;
+                stack.back().expectKey = false;
+            }
+        } else if (ch == '{' || ch == '[') {
+            stack.push_back(Frame{childPointer(), ch == '{', line, 0, true, {}});
+        } else if (ch == '}' || ch == ']') {
+            if (stack.empty())
+                break;
+            layout[stack.back().pointer] = stack.back().line == line;
+            stack.pop_back();
+        } else if (ch == ',' && !stack.empty()) {
+            ++stack.back().index;
+            stack.back().expectKey = true;
+        }
+    }
+    return layout;
+}
+
+} // namespace
 
 ordered_json caseToOrderedJson(const Case& c)
 {
@@ -576,8 +753,9 @@ json caseToJson(const Case& c)
 
 std::string writeCase(const Case& c)
 {
-    // Replace rather than throw on invalid UTF-8 in program-made text: saving must not crash.
-    return caseToOrderedJson(c).dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
+    std::string out;
+    writeLaidOut(caseToOrderedJson(c), "", 0, c.layout, out);
+    return out + "\n";
 }
 
 void writeCaseFile(const Case& c, const std::filesystem::path& path)

@@ -35,6 +35,10 @@ struct Case {
     std::optional<EdrCase> edr;
     /// Folder of the file, for relative paths inside it (recorder pulse CSVs).
     std::filesystem::path baseDir;
+    /// How the file laid out each object and array: JSON pointer -> written on one line.
+    /// Read from the file's text, so that a save keeps the user's compact layout; a
+    /// container the file did not have follows the writer's rule (writeCase).
+    std::map<std::string, bool> layout;
 };
 
 /// Parses case JSON text. `fileName` is used in messages. Throws CaseFileError listing
@@ -54,7 +58,12 @@ nlohmann::json caseToJson(const Case& c);
 /// The same document with keys in the format's order (trajecta, title, ..., pedestrian,
 /// edr; inputs in the model's symbol order), as writeCase prints it.
 nlohmann::ordered_json caseToOrderedJson(const Case& c);
-/// Pretty-printed JSON text with a final newline, stable key order.
+/// Pretty-printed JSON text with a final newline, stable key order. Each object and array
+/// keeps the layout the file had (`Case::layout`: on one line or one member a line); a new
+/// one goes on one line when it holds only numbers and strings and fits in 80 columns, else
+/// one member a line, indented by two spaces. A value that changed is written with the
+/// decimals it was entered with, or six significant digits when that keeps more: never the
+/// 17 digits of a unit conversion.
 std::string writeCase(const Case& c);
 /// Writes atomically (temporary file, then rename), so a failed save loses nothing.
 void writeCaseFile(const Case& c, const std::filesystem::path& path);
