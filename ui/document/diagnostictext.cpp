@@ -50,7 +50,9 @@ QString diagnosticArgument(const core::DiagnosticArg& arg, core::UnitSystem unit
     case Kind::Count:
         return numberLocale().toString(static_cast<qlonglong>(std::llround(arg.value)));
     case Kind::Text:
-        return QString::fromStdString(arg.text);
+        // A quantity's label from the core's rule tables (context "Quantity"); any other text
+        // (a reason, an exception's message) has no translation and stays as it is.
+        return QCoreApplication::translate("Quantity", arg.text.c_str());
     }
     return QString::fromStdString(arg.text);
 }
@@ -86,6 +88,20 @@ QString diagnosticEntry(const core::Diagnostic& d, const char* section)
         return {};
     const std::string rest = d.location.substr(prefix.size());
     return QString::fromStdString(rest.substr(0, rest.find('/')));
+}
+
+bool fitParameterDetermined(const core::FitParameterResult& p)
+{
+    return p.determined && std::isfinite(p.stdError);
+}
+
+QString fitDeterminedText(const core::FitParameterResult& p)
+{
+    QString text = fitParameterDetermined(p) ? QCoreApplication::translate("FitWords", "yes")
+                                             : QCoreApplication::translate("FitWords", "no");
+    if (p.atBound)
+        text += QCoreApplication::translate("FitWords", ", at a bound");
+    return text;
 }
 
 } // namespace trajecta::ui

@@ -7,6 +7,7 @@
 // branch on the text: use the diagnostic's code, severity and location.
 
 #include "diagnostics/diagnostic.h"
+#include "pedestrian/fit.h"
 #include "units/units.h"
 
 #include <QString>
@@ -35,5 +36,12 @@ inline QString diagnosticInput(const core::Diagnostic& d)
 {
     return diagnosticEntry(d, "inputs");
 }
+
+/// Whether the evidence fixes a fitted input: the core's flag, and a finite standard error
+/// (a singular direction is not fixed, whatever else holds).
+bool fitParameterDetermined(const core::FitParameterResult& p);
+/// The same in the words the fit panel and the report share: "yes" or "no", then ", at a
+/// bound" when the optimum sits on one of its bounds.
+QString fitDeterminedText(const core::FitParameterResult& p);
 
 } // namespace trajecta::ui

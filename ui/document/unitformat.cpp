@@ -24,7 +24,8 @@ double fromDisplay(double value, core::Dimension d, core::UnitSystem system)
 
 QString formatDisplay(double si, core::Dimension d, core::UnitSystem system, int decimals)
 {
-    return QString::fromStdString(core::formatQuantity(si, core::displayUnit(d, system), decimals));
+    // The user's decimal point (files keep '.': they are written by the core).
+    return formatInUnit(si, core::displayUnit(d, system), decimals, false);
 }
 
 QString formatTrimmed(double si, core::Dimension d, core::UnitSystem system, core::SpeedStyle style,

@@ -19,7 +19,8 @@ QString unitLabel(core::Dimension d, core::UnitSystem system);
 double toDisplay(double si, core::Dimension d, core::UnitSystem system);
 /// Display unit of `d` in `system` -> SI.
 double fromDisplay(double value, core::Dimension d, core::UnitSystem system);
-/// "49.87 ft/s": SI value formatted in the display unit with `decimals` digits.
+/// "49.87 ft/s": SI value formatted in the display unit with `decimals` digits, in the
+/// default QLocale without group separators ("49,87 ft/s" in German).
 QString formatDisplay(double si, core::Dimension d, core::UnitSystem system, int decimals = 2);
 /// SI value in the display unit of `d` (road speeds in mph / km/h with SpeedStyle::Road)
 /// with at most `decimals` decimals and no trailing zeros, in the default QLocale: "17.996

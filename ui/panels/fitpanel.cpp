@@ -4,9 +4,12 @@
 #include "document/diagnostictext.h"
 #include "document/inputdescription.h"
 #include "document/unitformat.h"
+#include "panels/quantityrow.h"
+#include "panels/tableactions.h"
 #include "pedestrian/problems.h"
 
 #include <QCheckBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -42,11 +45,13 @@ FitPanel::FitPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent), m_doc(
     for (const char* name : kFitInputs) {
         const auto* info = core::findPedestrianInputRule(name);
         auto* check = new QCheckBox(QString::fromLatin1(info->symbol), freeBox);
-        check->setToolTip(QString::fromLatin1(info->label));
+        check->setToolTip(QCoreApplication::translate("Quantity", info->label));
         check->setAccessibleName(tr("Fit %1 free").arg(QString::fromLatin1(info->symbol)));
-        auto* lo = new QDoubleSpinBox(freeBox);
-        auto* hi = new QDoubleSpinBox(freeBox);
-        for (QDoubleSpinBox* s : {lo, hi}) {
+        // Bounds take typed units too ("20 mph"), and a narrow hint for a narrow dock.
+        auto* lo = new QuantitySpinBox(freeBox);
+        auto* hi = new QuantitySpinBox(freeBox);
+        for (QuantitySpinBox* s : {lo, hi}) {
+            s->setQuantityKind(info->dimension, m_doc->unitSystem());
             s->setRange(-1e6, 1e6);
             s->setKeyboardTracking(false);
             s->setDecimals(displayDecimals(info->dimension));
@@ -107,6 +112,7 @@ FitPanel::FitPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent), m_doc(
         t->setEditTriggers(QAbstractItemView::NoEditTriggers);
         t->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
         t->horizontalHeader()->setStretchLastSection(true);
+        installTableActions(t);
         layout->addWidget(t, 1);
     }
     m_parameters->setAccessibleName(tr("Fitted parameters"));
@@ -128,7 +134,10 @@ void FitPanel::connectDocument()
         m_summary->clear();
         refreshSpec();
     });
-    connect(m_doc, &CaseDocument::fitSpecChanged, this, &FitPanel::refreshSpec);
+    connect(m_doc, &CaseDocument::fitSpecChanged, this, [this] {
+        refreshSpec();
+        refreshApply(); // an undo may bring back other free inputs than the result's
+    });
     connect(m_doc, &CaseDocument::measuredChanged, this, &FitPanel::refreshSpec);
     connect(m_doc, &CaseDocument::impactTypeChanged, this, &FitPanel::refreshSpec);
     connect(m_doc, &CaseDocument::inputChanged, this, [this](const QString& name) {
@@ -156,8 +165,10 @@ void FitPanel::refreshSpec()
         const auto* info = core::findPedestrianInputRule(name);
         const QSignalBlocker b0(row.free), b1(row.lo), b2(row.hi);
         const QString u = unitLabel(info->dimension, units);
-        for (QDoubleSpinBox* s : {row.lo, row.hi})
+        for (QDoubleSpinBox* s : {row.lo, row.hi}) {
             s->setSuffix(u.isEmpty() ? QString() : QStringLiteral(" ") + u);
+            static_cast<QuantitySpinBox*>(s)->setQuantityKind(info->dimension, units);
+        }
         const bool free = fit && fit->free.count(name);
         row.free->setChecked(free);
         double lo, hi;
@@ -328,7 +339,7 @@ void FitPanel::analysisFinished()
     m_result = *a->fit->result;
     m_hasResult = true;
     showResult();
-    m_apply->setEnabled(m_result.status != core::PedestrianFitResult::Status::Infeasible);
+    refreshApply();
     if (mine)
         emit fitFinished(m_result.status == core::PedestrianFitResult::Status::Ok);
 }
@@ -358,16 +369,70 @@ QString FitPanel::summaryText() const
         status = tr("No feasible point");
         break;
     }
-    QString text = tr("%1: Q = %2 after %3 evaluations; condition number %4.")
-                       .arg(status)
-                       .arg(r.Q, 0, 'f', 4)
-                       .arg(r.evaluations)
-                       .arg(r.conditionNumber, 0, 'g', 3);
+    const QLocale locale = numberLocale();
+    QString text =
+        tr("%1: Q = %2 after %n evaluations; condition number %3.", nullptr, r.evaluations)
+            .arg(status, locale.toString(r.Q, 'f', 4), locale.toString(r.conditionNumber, 'g', 3));
     if (r.statusDiagnostic)
         text += QLatin1Char(' ') + diagnosticMessage(*r.statusDiagnostic, units);
     for (const core::Diagnostic& d : r.diagnostics)
         text += QStringLiteral("\n\u2022 ") + diagnosticMessage(d, units);
+    for (const QString& w : outsideUncertainty())
+        text += QStringLiteral("\n\u2022 ") + w;
+    if (!resultFitsCase())
+        text += QStringLiteral("\n\u2022 ") +
+                tr("This result is of other free inputs than the case now has: run the fit "
+                   "again to apply it.");
     return text;
+}
+
+QStringList FitPanel::outsideUncertainty() const
+{
+    // The uncertainty of an input feeds the Monte Carlo and the tornado: a fitted value
+    // outside it means the two disagree, and the user must choose.
+    QStringList out;
+    const core::UnitSystem units = m_doc->unitSystem();
+    for (const core::FitParameterResult& p : m_result.parameters) {
+        const auto q = m_doc->input(p.name);
+        if (!q || !q->uncertain())
+            continue;
+        const double lo = q->lowerSI(), hi = q->upperSI();
+        if (p.value >= lo && p.value <= hi)
+            continue;
+        const auto* info = core::findPedestrianInputRule(p.name);
+        const QString symbol =
+            info ? QString::fromLatin1(info->symbol) : QString::fromStdString(p.name);
+        out << tr("%1 fitted at %2 lies outside its uncertainty range %3 \u2013 %4: review the "
+                  "range (the Monte Carlo and the tornado use it) or the fit's bounds.")
+                   .arg(symbol, formatDisplay(p.value, p.dimension, units, 3),
+                        formatDisplay(lo, p.dimension, units, 3),
+                        formatDisplay(hi, p.dimension, units, 3));
+    }
+    return out;
+}
+
+bool FitPanel::resultFitsCase() const
+{
+    const auto& fit = m_doc->pedestrian().fit;
+    if (!m_hasResult || !fit || fit->free.size() != m_result.parameters.size())
+        return false;
+    for (const core::FitParameterResult& p : m_result.parameters)
+        if (!fit->free.count(p.name))
+            return false;
+    return true;
+}
+
+void FitPanel::refreshApply()
+{
+    const bool can = m_hasResult && !m_running &&
+                     m_result.status != core::PedestrianFitResult::Status::Infeasible &&
+                     resultFitsCase();
+    m_apply->setEnabled(can);
+    m_apply->setToolTip(can || !m_hasResult
+                            ? QString()
+                            : tr("The result is of other free inputs than the case has now."));
+    if (m_hasResult)
+        m_summary->setText(summaryText());
 }
 
 void FitPanel::fillParameters()
@@ -386,18 +451,20 @@ void FitPanel::fillParameters()
         const QString se = std::isfinite(p.stdError)
                                ? formatDisplay(p.stdError, p.dimension, units, 3)
                                : tr("singular");
-        QString det = p.determined ? tr("yes") : tr("no");
-        if (p.atBound)
-            det += tr(", at a bound");
-        if (p.determination)
-            det += QStringLiteral(" (") + diagnosticMessage(*p.determination, units) +
-                   QLatin1Char(')');
+        // The short words in the cell (the report's), the reason in the tooltip: a long
+        // sentence in the last column would be cut by the dock.
+        const QString det = fitDeterminedText(p);
+        QString why = p.determination ? diagnosticMessage(*p.determination, units) : QString();
+        if (why.isEmpty() && !std::isfinite(p.stdError))
+            why = tr("The evidence does not fix this input (singular: no standard error).");
         const QStringList cells{info ? QString::fromLatin1(info->symbol)
                                      : QString::fromStdString(p.name),
                                 formatDisplay(p.value, p.dimension, units, 3), profile, se, det};
         for (int c = 0; c < cells.size(); ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
-            item->setToolTip(cells[c]);
+            item->setToolTip(c == cells.size() - 1 && !why.isEmpty()
+                                 ? det + QStringLiteral(": ") + why
+                                 : cells[c]);
             m_parameters->setItem(i, c, item);
         }
     }
@@ -416,7 +483,7 @@ void FitPanel::fillResiduals()
                                 formatDisplay(res.measured, res.dimension, units, 3),
                                 formatDisplay(res.fitted, res.dimension, units, 3),
                                 formatDisplay(res.residual, res.dimension, units, 3),
-                                QString::number(res.contribution, 'f', 4)};
+                                numberLocale().toString(res.contribution, 'f', 4)};
         for (int c = 0; c < cells.size(); ++c)
             m_residuals->setItem(i, c, new QTableWidgetItem(cells[c]));
     }
@@ -435,7 +502,10 @@ void FitPanel::applyFit()
         if (m_doc->input(input))
             if (const auto* info = core::findPedestrianInputRule(input))
                 values[input] = m_result.inputs.*(info->member);
-    m_doc->setInputValues(values, tr("Apply fit (Q = %1)").arg(m_result.Q, 0, 'f', 3));
+    if (!resultFitsCase())
+        return;
+    m_doc->setInputValues(
+        values, tr("Apply fit (Q = %1)").arg(numberLocale().toString(m_result.Q, 'f', 3)));
 }
 
 } // namespace trajecta::ui

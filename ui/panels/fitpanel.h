@@ -64,6 +64,12 @@ private:
     void analysisFinished();
     void showResult();
     QString summaryText() const;
+    /// Fitted values that leave the uncertainty the case gives the input, in words.
+    QStringList outsideUncertainty() const;
+    /// True when the result is of the fit the case asks for now (the same free inputs):
+    /// only then can it be applied.
+    bool resultFitsCase() const;
+    void refreshApply();
     void fillParameters();
     void fillResiduals();
 

@@ -7,6 +7,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
@@ -23,7 +24,7 @@ template <class Description> QuantityRow::Spec describedSpec(const Description& 
     QuantityRow::Spec spec;
     spec.name = QString::fromLatin1(d.info->name);
     spec.symbol = QString::fromLatin1(d.info->symbol);
-    spec.label = QString::fromLatin1(d.info->label);
+    spec.label = QCoreApplication::translate("Quantity", d.info->label);
     spec.definition = d.definition;
     spec.dimension = d.info->dimension;
     spec.step = d.step;
@@ -130,7 +131,10 @@ ParameterPanel::ParameterPanel(CaseDocument* doc, QWidget* parent) : QWidget(par
 
     // Only what an edit touched is refreshed: a live drag must repaint within 16 ms.
     connect(doc, &CaseDocument::caseReset, this, &ParameterPanel::refreshAll);
-    connect(doc, &CaseDocument::unitSystemChanged, this, &ParameterPanel::refreshAll);
+    connect(doc, &CaseDocument::unitSystemChanged, this, [this] {
+        refreshAll();
+        refreshMessages(); // the findings in the new units, not at the next edit
+    });
     connect(doc, &CaseDocument::inputChanged, this, [this](const QString& name) {
         refreshInput(name.toStdString());
         if (name == QLatin1String("a0"))

@@ -18,7 +18,11 @@ PlotsPanel::PlotsPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent)
     auto* timeReadout = new QLabel(this);
     for (QLabel* l : {throwReadout, timeReadout}) {
         l->setTextInteractionFlags(Qt::TextSelectableByMouse);
-        l->setMinimumHeight(l->fontMetrics().height() + 4);
+        // A long readout must never widen the window (its minimum width would follow the
+        // text): the label takes the width it is given, and wraps within it.
+        l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+        l->setWordWrap(true);
+        l->setMinimumHeight(2 * l->fontMetrics().height() + 4);
     }
     throwReadout->setAccessibleName(tr("Throw plot readout"));
     timeReadout->setAccessibleName(tr("Time plot readout"));
@@ -28,6 +32,8 @@ PlotsPanel::PlotsPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent)
     grid->addWidget(timeReadout, 1, 1);
     connect(m_throw, &ThrowPlot::readout, throwReadout, &QLabel::setText);
     connect(m_time, &TimePlot::readout, timeReadout, &QLabel::setText);
+    m_throwReadout = throwReadout;
+    m_timeReadout = timeReadout;
 }
 
 } // namespace trajecta::ui

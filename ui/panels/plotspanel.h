@@ -4,6 +4,8 @@
 
 #include <QWidget>
 
+class QLabel;
+
 namespace trajecta::ui {
 
 class CaseDocument;
@@ -17,10 +19,14 @@ public:
 
     ThrowPlot* throwPlot() const { return m_throw; }
     TimePlot* timePlot() const { return m_time; }
+    QLabel* throwReadout() const { return m_throwReadout; }
+    QLabel* timeReadout() const { return m_timeReadout; }
 
 private:
     ThrowPlot* m_throw;
     TimePlot* m_time;
+    QLabel* m_throwReadout;
+    QLabel* m_timeReadout;
 };
 
 } // namespace trajecta::ui

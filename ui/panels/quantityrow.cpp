@@ -8,6 +8,8 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
 #include <QSignalBlocker>
 #include <QSlider>
 
@@ -86,16 +88,116 @@ void setStyleSheetIfChanged(QWidget* w, const QString& v)
         w->setStyleSheet(v);
 }
 
-QDoubleSpinBox* makeSpin(QWidget* parent)
+// Wide enough for any value a real case holds in any unit; the core's physical limits, not
+// the spin box, say what is impossible (so that a typed 1e9 is an error naming the limit,
+// not a value silently clamped).
+constexpr double kSpinLimit = 1e9;
+
+QuantitySpinBox* makeSpin(QWidget* parent)
 {
-    auto* s = new QDoubleSpinBox(parent);
-    s->setRange(-1e6, 1e6);
+    auto* s = new QuantitySpinBox(parent);
+    s->setRange(-kSpinLimit, kSpinLimit);
     s->setKeyboardTracking(false);
     s->setAlignment(Qt::AlignRight);
     s->setMinimumWidth(110);
     return s;
 }
 } // namespace
+
+QuantitySpinBox::QuantitySpinBox(QWidget* parent) : QDoubleSpinBox(parent) {}
+
+void QuantitySpinBox::setQuantityKind(core::Dimension dimension, core::UnitSystem system)
+{
+    m_dimension = dimension;
+    m_system = system;
+}
+
+std::optional<double> QuantitySpinBox::parseText(const QString& text, QString* reason) const
+{
+    QString t = text.trimmed();
+    if (!prefix().isEmpty() && t.startsWith(prefix().trimmed()))
+        t = t.mid(prefix().trimmed().size()).trimmed();
+    const QString unit = suffix().trimmed();
+    if (!unit.isEmpty() && t.endsWith(unit))
+        t = t.chopped(unit.size()).trimmed();
+    if (t.isEmpty()) {
+        if (reason)
+            *reason = tr("Type a number (in %1) or a number with a unit.")
+                          .arg(unit.isEmpty() ? tr("no unit") : unit);
+        return std::nullopt;
+    }
+    const QLocale locale = this->locale();
+    bool ok = false;
+    double v = locale.toDouble(t, &ok);
+    if (!ok)
+        v = QLocale::c().toDouble(t, &ok); // "1e9", or a '.' typed under a comma locale
+    if (!ok) {
+        // A value with its own unit ("30 mph"): the core's parser, which reads '.'.
+        QString c = t;
+        if (locale.decimalPoint() != QLatin1String("."))
+            c.replace(locale.decimalPoint(), QStringLiteral("."));
+        try {
+            const core::ParsedQuantity q = core::parseQuantity(c.toStdString(), m_dimension);
+            v = toDisplay(q.si, m_dimension, m_system);
+            ok = true;
+        } catch (const core::UnitError& e) {
+            if (reason)
+                *reason = tr("\u201c%1\u201d is not a value here: %2")
+                              .arg(t, QString::fromStdString(e.what()));
+            return std::nullopt;
+        }
+    }
+    if (!std::isfinite(v) || v < minimum() || v > maximum()) {
+        if (reason)
+            *reason =
+                tr("\u201c%1\u201d is outside what this field takes (%2 to %3).")
+                    .arg(t, locale.toString(minimum(), 'g', 3), locale.toString(maximum(), 'g', 3));
+        return std::nullopt;
+    }
+    return v;
+}
+
+QValidator::State QuantitySpinBox::validate(QString& text, int&) const
+{
+    // Anything may be on its way to a valid value while it is typed; Enter or leaving the
+    // field decides (fixup).
+    return parseText(text, nullptr) ? QValidator::Acceptable : QValidator::Intermediate;
+}
+
+double QuantitySpinBox::valueFromText(const QString& text) const
+{
+    return parseText(text, nullptr).value_or(value());
+}
+
+void QuantitySpinBox::fixup(QString& input) const
+{
+    QString reason;
+    if (!parseText(input, &reason) && onRefused)
+        onRefused(reason);
+}
+
+int QuantitySpinBox::rangeExcess() const
+{
+    const QFontMetrics fm(font());
+    const QString typical = textFromValue(-88888.0);
+    const int range = std::max(fm.horizontalAdvance(textFromValue(minimum())),
+                               fm.horizontalAdvance(textFromValue(maximum())));
+    return std::max(0, range - fm.horizontalAdvance(typical));
+}
+
+QSize QuantitySpinBox::sizeHint() const
+{
+    QSize s = QDoubleSpinBox::sizeHint();
+    s.rwidth() -= rangeExcess();
+    return s;
+}
+
+QSize QuantitySpinBox::minimumSizeHint() const
+{
+    QSize s = QDoubleSpinBox::minimumSizeHint();
+    s.rwidth() -= rangeExcess();
+    return s;
+}
 
 QuantityRow::QuantityRow(Spec spec, QWidget* parent) : QWidget(parent), m_spec(std::move(spec))
 {
@@ -120,6 +222,11 @@ QuantityRow::QuantityRow(Spec spec, QWidget* parent) : QWidget(parent), m_spec(s
     m_messageLabel->hide();
 
     m_spin = makeSpin(this);
+    m_spin->setQuantityKind(m_spec.dimension, m_system);
+    m_spin->onRefused = [this](const QString& reason) {
+        m_refusal = reason;
+        showMessage();
+    };
     m_spin->setSingleStep(m_spec.step);
     m_spin->setDecimals(displayDecimals(m_spec.dimension));
     m_nameLabel->setBuddy(m_spin);
@@ -181,8 +288,13 @@ QuantityRow::QuantityRow(Spec spec, QWidget* parent) : QWidget(parent), m_spec(s
     if (m_slider)
         m_slider->setToolTip(tip);
 
-    connect(m_spin, &QDoubleSpinBox::valueChanged, this,
-            [this](double v) { emit valueEdited(fromDisplay(v, m_spec.dimension, m_system)); });
+    connect(m_spin, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        if (!m_refusal.isEmpty()) {
+            m_refusal.clear();
+            showMessage();
+        }
+        emit valueEdited(fromDisplay(v, m_spec.dimension, m_system));
+    });
     connect(m_uncertainty, &QComboBox::activated, this, &QuantityRow::onUncertaintyKind);
     connect(m_uncA, &QDoubleSpinBox::valueChanged, this, &QuantityRow::onUncertaintyValue);
     connect(m_uncB, &QDoubleSpinBox::valueChanged, this, &QuantityRow::onUncertaintyValue);
@@ -207,6 +319,7 @@ QString QuantityRow::unit() const
 void QuantityRow::setUnitSystem(core::UnitSystem system)
 {
     m_system = system;
+    m_spin->setQuantityKind(m_spec.dimension, system);
     refresh();
 }
 
@@ -224,6 +337,18 @@ void QuantityRow::setQuantity(const std::optional<core::UncertainQuantity>& q, d
 
 void QuantityRow::setMessage(const QString& text, bool error)
 {
+    m_diagnostic = text;
+    m_diagnosticError = error;
+    showMessage();
+}
+
+void QuantityRow::showMessage()
+{
+    // A refused text comes first: it is what the user just did.
+    const bool error = !m_refusal.isEmpty() || m_diagnosticError;
+    const QString text = m_refusal.isEmpty()      ? m_diagnostic
+                         : m_diagnostic.isEmpty() ? m_refusal
+                                                  : m_refusal + QLatin1Char('\n') + m_diagnostic;
     if (m_messageLabel->text() != text)
         m_messageLabel->setText(text);
     setStyleSheetIfChanged(m_messageLabel, error ? QStringLiteral("color: #c0392b;")

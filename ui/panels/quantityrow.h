@@ -6,17 +6,49 @@
 
 #include "units/quantity.h"
 
+#include <QCoreApplication>
+#include <QDoubleSpinBox>
 #include <QWidget>
 
+#include <functional>
 #include <optional>
 
 class QCheckBox;
 class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 class QSlider;
 
 namespace trajecta::ui {
+
+/// A spin box for one quantity in its display unit that also takes a value typed with a
+/// unit ("30 mph", "9.1 m"), read by the core's quantity parser and converted to the
+/// display unit. Text that is no such value is refused with the parser's reason, given to
+/// `onRefused` (the row shows it under the field); the last good value stays.
+class QuantitySpinBox : public QDoubleSpinBox {
+    Q_DECLARE_TR_FUNCTIONS(QuantitySpinBox)
+public:
+    explicit QuantitySpinBox(QWidget* parent = nullptr);
+    void setQuantityKind(core::Dimension dimension, core::UnitSystem system);
+    /// The value `text` stands for, in the display unit, or nullopt with the reason.
+    std::optional<double> parseText(const QString& text, QString* reason) const;
+    QSize sizeHint() const override;
+    QSize minimumSizeHint() const override;
+
+    std::function<void(const QString&)> onRefused;
+
+protected:
+    QValidator::State validate(QString& text, int& pos) const override;
+    double valueFromText(const QString& text) const override;
+    void fixup(QString& input) const override;
+
+private:
+    /// Width the range's end values add over a typical value: the hint ignores it, so that
+    /// a wide range does not widen the panel.
+    int rangeExcess() const;
+
+    core::Dimension m_dimension = core::Dimension::None;
+    core::UnitSystem m_system = core::UnitSystem::Imperial;
+};
 
 class QuantityRow : public QWidget {
     Q_OBJECT
@@ -40,6 +72,8 @@ public:
     /// Inline message under the field: an error (red) or a warning (amber); "" hides it.
     void setMessage(const QString& text, bool error);
     QString message() const;
+    /// The reason the last typed text was refused ("" when it was not).
+    QString refusal() const { return m_refusal; }
 
     QDoubleSpinBox* spinBox() const { return m_spin; }
     QSlider* slider() const { return m_slider; }
@@ -59,6 +93,7 @@ signals:
 private:
     void refresh();
     void refreshUncertainty();
+    void showMessage();
     void onUncertaintyKind(int index);
     void onUncertaintyValue();
     int sliderPosition(double si) const;
@@ -73,7 +108,10 @@ private:
     QLabel* m_nameLabel;
     QLabel* m_rangeLabel;
     QLabel* m_messageLabel;
-    QDoubleSpinBox* m_spin;
+    QString m_diagnostic;
+    bool m_diagnosticError = false;
+    QString m_refusal;
+    QuantitySpinBox* m_spin;
     QSlider* m_slider = nullptr;
     QCheckBox* m_present = nullptr;
     QComboBox* m_uncertainty;

@@ -3,7 +3,9 @@
 #include "document/casedocument.h"
 #include "document/diagnostictext.h"
 #include "document/unitformat.h"
+#include "panels/tableactions.h"
 
+#include <QCoreApplication>
 #include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
@@ -32,12 +34,23 @@ ResultsPanel::ResultsPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent)
     m_table->verticalHeader()->hide();
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    // The numbers take the room they need; the name gets the rest, and its tooltip and a
+    // word-wrapped row keep a long name readable in a narrow dock.
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table->horizontalHeader()->setSectionResizeMode(Label, QHeaderView::Stretch);
+    m_table->horizontalHeader()->setMinimumSectionSize(m_table->fontMetrics().averageCharWidth() *
+                                                       6);
+    m_table->setWordWrap(true);
+    m_table->setTextElideMode(Qt::ElideNone);
+    m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table->setAccessibleName(tr("Model outputs"));
+    installTableActions(m_table);
     for (int r = 0; r < static_cast<int>(outputs.size()); ++r) {
         const auto& o = outputs[static_cast<size_t>(r)];
         m_table->setItem(r, Symbol, new QTableWidgetItem(QString::fromLatin1(o.symbol)));
-        m_table->setItem(r, Label, new QTableWidgetItem(QString::fromLatin1(o.label)));
+        auto* label = new QTableWidgetItem(QCoreApplication::translate("Quantity", o.label));
+        label->setToolTip(label->text());
+        m_table->setItem(r, Label, label);
         for (int c = Value; c < Columns; ++c) {
             auto* item = new QTableWidgetItem;
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
