@@ -24,6 +24,12 @@ public:
     QWidget* viewport() { return this; }
     const render::Figure* figure() const { return m_figure.get(); }
     QSize sizeHint() const override { return QSize(640, 400); }
+    /// Writes the figure as a PNG, SVG or PDF file (by the suffix of `path`), drawn by the
+    /// figure layer in its print style (paper colours whatever the desktop theme) at this
+    /// view's size and zoom. False, with the reason, when the file cannot be written.
+    bool exportFigure(const QString& path, QString* error = nullptr);
+    /// Asks for a file name and exports (the view's context menu).
+    void exportFigureInteractively();
 
 signals:
     /// The values under the cursor, in the display units.
@@ -33,6 +39,7 @@ protected:
     FigureView(std::unique_ptr<render::Figure> figure, QWidget* parent);
     void paintEvent(QPaintEvent* e) override;
     void changeEvent(QEvent* e) override;
+    void contextMenuEvent(QContextMenuEvent* e) override;
     /// Lays the figure out for the widget's current size (before a mapping is used).
     void layoutFigure();
     render::Figure* mutableFigure() { return m_figure.get(); }

@@ -24,9 +24,34 @@ LivePlot::LivePlot(CaseDocument* doc, std::unique_ptr<render::Figure> figure, QW
 
 void LivePlot::followDocument()
 {
-    connect(m_doc, &CaseDocument::evaluated, this, &LivePlot::refresh);
-    connect(m_doc, &CaseDocument::unitSystemChanged, this, &LivePlot::refresh);
+    connect(m_doc, &CaseDocument::evaluated, this, &LivePlot::refreshWithReadout);
+    connect(m_doc, &CaseDocument::unitSystemChanged, this, &LivePlot::refreshWithReadout);
     refresh();
+}
+
+void LivePlot::refreshWithReadout()
+{
+    refresh();
+    if (m_cursor) {
+        showReadout(*m_cursor);
+    } else if (m_readoutShown) {
+        m_readoutShown = false;
+        emit readout(QString());
+    }
+}
+
+void LivePlot::showReadout(const QPointF& pos)
+{
+    m_cursor = pos;
+    layoutFigure();
+    m_readoutShown = true;
+    emit readout(readoutText(pos));
+}
+
+void LivePlot::leaveEvent(QEvent* e)
+{
+    m_cursor.reset();
+    FigureView::leaveEvent(e);
 }
 
 } // namespace trajecta::ui

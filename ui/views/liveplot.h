@@ -7,6 +7,8 @@
 #include "render/pedestrianfiguredata.h"
 #include "views/figureview.h"
 
+#include <optional>
+
 namespace trajecta::ui {
 
 class CaseDocument;
@@ -27,9 +29,22 @@ protected:
     void followDocument();
     /// Rebuilds the figure from the document; increments m_refreshes and schedules a paint.
     virtual void refresh() = 0;
+    /// The readout at `pos` (widget coordinates) from the current figure, "" for none.
+    virtual QString readoutText(const QPointF& pos) = 0;
+    /// Emits the readout at the cursor: the plots call it from mouseMoveEvent.
+    void showReadout(const QPointF& pos);
+    void leaveEvent(QEvent* e) override;
 
     CaseDocument* m_doc;
     quint64 m_refreshes = 0;
+
+private:
+    /// Refresh, then the readout again: after an undo or a unit switch it is of the case
+    /// as it is now, in the current units (or cleared when the cursor is elsewhere).
+    void refreshWithReadout();
+
+    std::optional<QPointF> m_cursor;
+    bool m_readoutShown = false;
 };
 
 } // namespace trajecta::ui

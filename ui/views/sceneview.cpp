@@ -115,13 +115,18 @@ void SceneView::mouseMoveEvent(QMouseEvent* e)
         m_last = e->position();
         update();
     }
+    showReadout(e->position());
+}
+
+QString SceneView::readoutText(const QPointF& pos)
+{
     if (!m_doc->isValid())
-        return;
-    const QPointF road = m_figure->toRoad(e->position());
+        return QString();
+    const QPointF road = m_figure->toRoad(pos);
     const core::UnitSystem units = m_doc->unitSystem();
-    emit readout(tr("%1 along the road from first contact, %2 above it")
-                     .arg(formatDisplay(road.x(), core::Dimension::Length, units, 2),
-                          formatDisplay(road.y(), core::Dimension::Length, units, 2)));
+    return tr("%1 along the road from first contact, %2 above it")
+        .arg(formatDisplay(road.x(), core::Dimension::Length, units, 2),
+             formatDisplay(road.y(), core::Dimension::Length, units, 2));
 }
 
 } // namespace trajecta::ui

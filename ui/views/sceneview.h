@@ -35,6 +35,7 @@ protected:
     void keyPressEvent(QKeyEvent* e) override;
     void mousePressEvent(QMouseEvent* e) override;
     void mouseMoveEvent(QMouseEvent* e) override;
+    QString readoutText(const QPointF& pos) override;
     void mouseReleaseEvent(QMouseEvent* e) override;
 
 private:

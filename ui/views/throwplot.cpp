@@ -39,24 +39,23 @@ void ThrowPlot::refresh()
 void ThrowPlot::mouseMoveEvent(QMouseEvent* e)
 {
     FigureView::mouseMoveEvent(e);
-    layoutFigure();
-    const QPointF v = m_figure->toData(e->position());
+    showReadout(e->position());
+}
+
+QString ThrowPlot::readoutText(const QPointF& pos)
+{
+    const QPointF v = m_figure->toData(pos);
     const core::UnitSystem units = m_doc->unitSystem();
     const core::Dimension V = core::Dimension::Speed, L = core::Dimension::Length;
-    QString text = tr("v_c0 = %1 %2, s_p = %3 %4")
-                       .arg(toDisplay(v.x(), V, units), 0, 'f', 1)
-                       .arg(unitLabel(V, units))
-                       .arg(toDisplay(v.y(), L, units), 0, 'f', 1)
-                       .arg(unitLabel(L, units));
+    QString text = tr("v_c0 = %1, s_p = %2")
+                       .arg(formatDisplay(v.x(), V, units, 1), formatDisplay(v.y(), L, units, 1));
     // The Han-Brach curve at the cursor's speed, read off the plotted curve.
     if (const auto sp = m_figure->hanBrachAt(v.x()))
-        text += tr("  |  Han-Brach: s_p = %1 %2")
-                    .arg(toDisplay(*sp, L, units), 0, 'f', 1)
-                    .arg(unitLabel(L, units));
+        text += tr("  |  Han-Brach: s_p = %1").arg(formatDisplay(*sp, L, units, 1));
     if (std::isfinite(m_figure->solvedSpeed()))
         text +=
             tr("  |  solved v_c0 = %1").arg(formatDisplay(m_figure->solvedSpeed(), V, units, 1));
-    emit readout(text);
+    return text;
 }
 
 } // namespace trajecta::ui

@@ -27,6 +27,7 @@ public:
 
 protected:
     void mouseMoveEvent(QMouseEvent* e) override;
+    QString readoutText(const QPointF& pos) override;
 
 private:
     void refresh() override;

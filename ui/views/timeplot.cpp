@@ -33,20 +33,24 @@ void TimePlot::refresh()
 void TimePlot::mouseMoveEvent(QMouseEvent* e)
 {
     FigureView::mouseMoveEvent(e);
-    layoutFigure();
-    const double t = m_figure->timeAt(e->position());
+    showReadout(e->position());
+}
+
+QString TimePlot::readoutText(const QPointF& pos)
+{
+    const double t = m_figure->timeAt(pos);
     const render::PedestrianFigureData& d = m_figure->data();
     if (!d.valid || !(t >= 0.0))
-        return;
+        return QString();
     const core::TrajectoryPoint p = core::pedestrianAt(d.appliedInputs(), d.outputs, d.type, t);
     static const char* const phases[] = {QT_TR_NOOP("contact"), QT_TR_NOOP("flight"),
                                          QT_TR_NOOP("slide"), QT_TR_NOOP("rest")};
     const core::UnitSystem units = m_doc->unitSystem();
-    emit readout(tr("t = %1 s: pedestrian at %2, CG height %3 (%4)")
-                     .arg(t, 0, 'f', 3)
-                     .arg(formatDisplay(p.x, core::Dimension::Length, units, 2),
-                          formatDisplay(p.y, core::Dimension::Length, units, 2),
-                          tr(phases[static_cast<int>(p.phase)])));
+    return tr("t = %1 s: pedestrian at %2, CG height %3 (%4)")
+        .arg(numberLocale().toString(t, 'f', 3),
+             formatDisplay(p.x, core::Dimension::Length, units, 2),
+             formatDisplay(p.y, core::Dimension::Length, units, 2),
+             tr(phases[static_cast<int>(p.phase)]));
 }
 
 } // namespace trajecta::ui
