@@ -1909,6 +1909,11 @@
     </message>
     <message>
         <location line="+3"/>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>(delta-V given)</source>
         <translation>(Delta-V vorgegeben)</translation>
     </message>
@@ -4508,12 +4513,12 @@
         <translation>Einheiten: %1 (jeder Wert aus der Datei über ein einziges Einheitenmodul umgerechnet)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+41"/>
         <source>Notes</source>
         <translation>Anmerkungen</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="-32"/>
         <source>Summary of conclusions</source>
         <translation>Zusammenfassung der Ergebnisse</translation>
     </message>
@@ -4538,7 +4543,7 @@
         <translation>Der Hauptteil nennt die Methode, die Eingaben und jede Stufe hinter diesen Zahlen; der Anhang enthält die Falldatei wie gelesen, ihren SHA-256 %1 und die Befehle, die sie reproduzieren.</translation>
     </message>
     <message>
-        <location line="+84"/>
+        <location line="+89"/>
         <source>Trajecta %1 · run %2</source>
         <translation>Trajecta %1 · Lauf %2</translation>
     </message>

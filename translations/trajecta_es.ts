@@ -1909,86 +1909,91 @@
     </message>
     <message>
         <location filename="../ui/edr/edrresultspanel.cpp" line="94"/>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="95"/>
         <source>(delta-V given)</source>
         <translation>(delta-V indicado)</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="96"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="97"/>
         <source>R = [a b; c d]</source>
         <translation>R = [a b; c d]</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="105"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="106"/>
         <source>|R|</source>
         <translation>|R|</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="106"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="107"/>
         <source>Δv^CG (x, y)</source>
         <translation>Δv^CG (x, y)</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="109"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="110"/>
         <source>none: on the R0 line</source>
         <translation>ninguna: sobre la línea R0</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="113"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="114"/>
         <source>|Δv^CG|</source>
         <translation>|Δv^CG|</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="119"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="120"/>
         <source>PDOF</source>
         <translation>PDOF</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="124"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="125"/>
         <source>Δω</source>
         <translation>Δω</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="129"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="130"/>
         <source>Lever arm h</source>
         <translation>Brazo de palanca h</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="133"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="134"/>
         <source>γ</source>
         <translation>γ</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="138"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="139"/>
         <source>Closing speed</source>
         <translation>Velocidad de aproximación</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="142"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="143"/>
         <source>Δv_x^CG, 5-95 %</source>
         <translation>Δv_x^CG, 5–95 %</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="144"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="145"/>
         <source>Δv_y^CG, 5-95 %</source>
         <translation>Δv_y^CG, 5–95 %</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="146"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="147"/>
         <source>Closing speed, 5-95 %</source>
         <translation>Velocidad de aproximación, 5–95 %</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="171"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="172"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="172"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="173"/>
         <source>%1 %2 at %3</source>
         <translation>%1 %2 en %3</translation>
     </message>
     <message>
-        <location filename="../ui/edr/edrresultspanel.cpp" line="183"/>
+        <location filename="../ui/edr/edrresultspanel.cpp" line="184"/>
         <source>No warnings.</source>
         <translation>Sin advertencias.</translation>
     </message>
@@ -4508,48 +4513,48 @@
         <translation>Unidades: %1 (cada valor convertido desde el archivo mediante un único módulo de unidades)</translation>
     </message>
     <message>
-        <location filename="../ui/report/reportwriter.cpp" line="146"/>
+        <location filename="../ui/report/reportwriter.cpp" line="183"/>
         <source>Notes</source>
         <translation>Notas</translation>
     </message>
     <message>
-        <location filename="../ui/report/reportwriter.cpp" line="155"/>
+        <location filename="../ui/report/reportwriter.cpp" line="151"/>
         <source>Summary of conclusions</source>
         <translation>Resumen de conclusiones</translation>
     </message>
     <message>
-        <location filename="../ui/report/reportwriter.cpp" line="161"/>
+        <location filename="../ui/report/reportwriter.cpp" line="157"/>
         <source>The case holds no analysis.</source>
         <translation>El caso no contiene ningún análisis.</translation>
     </message>
     <message>
-        <location filename="../ui/report/reportwriter.cpp" line="162"/>
+        <location filename="../ui/report/reportwriter.cpp" line="158"/>
         <source>What limits these conclusions</source>
         <translation>Qué limita estas conclusiones</translation>
     </message>
     <message>
-        <location filename="../ui/report/reportwriter.cpp" line="169"/>
+        <location filename="../ui/report/reportwriter.cpp" line="165"/>
         <source>No warning: the inputs are inside the published validation ranges and no evidence breaks an assumption of the methods.</source>
         <translation>Sin advertencias: las entradas están dentro de los rangos de validación publicados y ninguna evidencia contradice una hipótesis de los métodos.</translation>
     </message>
     <message>
-        <location filename="../ui/report/reportwriter.cpp" line="173"/>
+        <location filename="../ui/report/reportwriter.cpp" line="169"/>
         <source>The body gives the method, the inputs and every stage behind these numbers; the appendix holds the case file as read, its SHA-256 %1 and the commands that reproduce them.</source>
         <translation>El cuerpo expone el método, las entradas y cada etapa detrás de estos números; el apéndice contiene el archivo del caso tal como se leyó, su SHA-256 %1 y las órdenes que los reproducen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/reportwriter.cpp" line="257"/>
+        <location filename="../ui/report/reportwriter.cpp" line="258"/>
         <source>Trajecta %1 · run %2</source>
         <translation>Trajecta %1 · ejecución %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/reportwriter.cpp" line="285"/>
-        <location filename="../ui/report/reportwriter.cpp" line="313"/>
+        <location filename="../ui/report/reportwriter.cpp" line="286"/>
+        <location filename="../ui/report/reportwriter.cpp" line="314"/>
         <source>%1: cannot write: %2</source>
         <translation>%1: no se puede escribir: %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/reportwriter.cpp" line="308"/>
+        <location filename="../ui/report/reportwriter.cpp" line="309"/>
         <source>%1: the PDF could not be started</source>
         <translation>%1: no se pudo iniciar el PDF</translation>
     </message>
