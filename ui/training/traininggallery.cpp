@@ -1,0 +1,141 @@
+#include "training/traininggallery.h"
+
+#include "document/casedocument.h"
+#include "training/taskpanel.h"
+
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QLabel>
+#include <QListWidget>
+#include <QMainWindow>
+#include <QMessageBox>
+#include <QTemporaryDir>
+#include <QVBoxLayout>
+
+namespace trajecta::ui {
+
+namespace {
+
+const char* const kResourceDir = ":/exercises";
+const char* const kDockName = "trainingDock";
+
+QString levelText(const std::string& level)
+{
+    if (level == "introductory")
+        return TrainingGallery::tr("introductory");
+    if (level == "intermediate")
+        return TrainingGallery::tr("intermediate");
+    return TrainingGallery::tr("advanced");
+}
+
+} // namespace
+
+std::vector<core::Exercise> bundledExercises(QString* error)
+{
+    // The core reads files (an exercise and the pulse tables it names), so the embedded
+    // folder is copied to a temporary one first; nothing is read from it afterwards.
+    QTemporaryDir dir;
+    const QDir resources(kResourceDir);
+    for (const QString& name : resources.entryList(QDir::Files))
+        QFile::copy(resources.filePath(name), dir.filePath(name));
+    std::vector<core::Exercise> exercises;
+    QStringList problems;
+    for (const QString& name :
+         QDir(dir.path()).entryList({QStringLiteral("*.trajecta.json")}, QDir::Files, QDir::Name)) {
+        try {
+            exercises.push_back(core::readExerciseFile(dir.filePath(name).toStdString()));
+        } catch (const core::CaseFileError& e) {
+            problems << name + ": " + QString::fromStdString(e.what());
+        }
+    }
+    if (error)
+        *error = problems.join('\n');
+    return exercises;
+}
+
+TrainingGallery::TrainingGallery(std::vector<core::Exercise> exercises, QWidget* parent)
+    : QDialog(parent), m_exercises(std::move(exercises))
+{
+    setWindowTitle(tr("Training Gallery"));
+    auto* layout = new QVBoxLayout(this);
+    auto* intro = new QLabel(tr("Exercises on instrumented crash tests with published data. "
+                                "Opening one starts student mode: the hidden inputs are not "
+                                "in the case you work, and the task panel grades your answers "
+                                "against the model and shows the measured truth."));
+    intro->setWordWrap(true);
+    layout->addWidget(intro);
+    m_cards = new QListWidget;
+    m_cards->setSpacing(6);
+    m_cards->setWordWrap(true);
+    for (std::size_t i = 0; i < m_exercises.size(); ++i) {
+        const core::ExerciseSpec& s = m_exercises[i].spec;
+        auto* item =
+            new QListWidgetItem(tr("%1\n%2 - %3")
+                                    .arg(QString::fromStdString(s.title),
+                                         QString::fromStdString(s.topic), levelText(s.level)));
+        item->setData(Qt::UserRole, static_cast<int>(i));
+        item->setToolTip(QString::fromStdString(s.brief));
+        m_cards->addItem(item);
+    }
+    if (m_cards->count() > 0)
+        m_cards->setCurrentRow(0);
+    layout->addWidget(m_cards, 1);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Open | QDialogButtonBox::Cancel);
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    connect(m_cards, &QListWidget::itemActivated, this, &QDialog::accept);
+    layout->addWidget(buttons);
+    resize(640, 520);
+}
+
+const core::Exercise* TrainingGallery::chosen() const
+{
+    const QListWidgetItem* item = m_cards->currentItem();
+    if (!item)
+        return nullptr;
+    return &m_exercises.at(static_cast<std::size_t>(item->data(Qt::UserRole).toInt()));
+}
+
+bool startStudentMode(QMainWindow* window, CaseDocument* doc, const core::Exercise& exercise,
+                      QString* error)
+{
+    // The document never holds a hidden value: it gets the student's case, without the
+    // solve and the fit that would find the answers as soon as it opens (the document runs
+    // them at once): the student sets them up with the solve and fit panels.
+    const std::string text = core::writeCase(core::stripExercise(exercise, false).c);
+    if (!doc->openText(QByteArray::fromStdString(text), QString::fromStdString(exercise.spec.title),
+                       error))
+        return false;
+    if (auto* old = window->findChild<QDockWidget*>(kDockName)) {
+        window->removeDockWidget(old);
+        old->deleteLater();
+    }
+    auto* dock = new QDockWidget(QDockWidget::tr("Exercise"), window);
+    dock->setObjectName(kDockName);
+    dock->setWidget(new TaskPanel(exercise, dock));
+    window->addDockWidget(Qt::RightDockWidgetArea, dock);
+    dock->show();
+    return true;
+}
+
+void openTrainingGallery(QMainWindow* window, CaseDocument* doc)
+{
+    QString error;
+    TrainingGallery gallery(bundledExercises(&error), window);
+    if (!error.isEmpty())
+        QMessageBox::warning(window, TrainingGallery::tr("Training Gallery"), error);
+    if (gallery.exec() != QDialog::Accepted || !gallery.chosen())
+        return;
+    if (doc->isModified() &&
+        QMessageBox::question(
+            window, TrainingGallery::tr("Training Gallery"),
+            TrainingGallery::tr("Discard the unsaved changes of the open case?")) !=
+            QMessageBox::Yes)
+        return;
+    if (!startStudentMode(window, doc, *gallery.chosen(), &error))
+        QMessageBox::warning(window, TrainingGallery::tr("Training Gallery"), error);
+}
+
+} // namespace trajecta::ui

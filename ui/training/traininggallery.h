@@ -1,0 +1,50 @@
+#pragma once
+
+// Help > Training Gallery: the bundled exercises (resources/exercises/, embedded) as cards
+// with title, topic and level. Opening one starts student mode: the document gets the case
+// as the student works it (the hidden inputs removed, so that no widget, plot or report can
+// show them, and without the solve and fit, which the student sets up) and a task panel is
+// docked in the window.
+
+#include "exercise/exercise.h"
+
+#include <QDialog>
+
+#include <vector>
+
+class QListWidget;
+class QMainWindow;
+
+namespace trajecta::ui {
+
+class CaseDocument;
+
+/// The bundled exercises, read from the program's resources; `error` lists the files that
+/// could not be read (none in a good build).
+std::vector<core::Exercise> bundledExercises(QString* error = nullptr);
+
+/// The gallery's cards.
+class TrainingGallery : public QDialog {
+    Q_OBJECT
+public:
+    explicit TrainingGallery(std::vector<core::Exercise> exercises, QWidget* parent = nullptr);
+    QListWidget* cards() const { return m_cards; }
+    /// The chosen exercise, or nullptr.
+    const core::Exercise* chosen() const;
+
+private:
+    std::vector<core::Exercise> m_exercises;
+    QListWidget* m_cards = nullptr;
+};
+
+/// Starts student mode for `exercise` in `window`: opens the student's case in `doc` and
+/// docks its task panel (replacing an earlier one). False with `error` set when the case
+/// cannot be opened.
+bool startStudentMode(QMainWindow* window, CaseDocument* doc, const core::Exercise& exercise,
+                      QString* error);
+
+/// Help > Training Gallery: shows the gallery and starts student mode for the card chosen
+/// (asking first when the open case has unsaved edits).
+void openTrainingGallery(QMainWindow* window, CaseDocument* doc);
+
+} // namespace trajecta::ui
