@@ -119,8 +119,14 @@ EdrMonteCarloPanel::EdrMonteCarloPanel(CaseDocument* doc, QWidget* parent)
         if (m_result)
             m_status->setText(tr("The case changed since the last run: run the Monte Carlo "
                                  "again for its ranges."));
+        const bool had = m_result != nullptr;
         m_result.reset();
-        rebuildRecorders();
+        // Every move of a drag comes here: the histograms are redrawn only when they change.
+        const auto* edr = m_doc->edr();
+        if (!edr || m_recorder->count() != static_cast<int>(edr->recorders.size()))
+            rebuildRecorders();
+        else if (had)
+            showRecorder();
         showSummary();
     };
     connect(m_doc, &CaseDocument::edrChanged, this, edited);

@@ -90,7 +90,8 @@ void EdrResultsPanel::refresh()
          }},
         {tr("End of pulse"),
          [&](std::size_t k) {
-             return rec(k).pulseEnd ? render::formatDisplay(*rec(k).pulseEnd, D::Time, u, 0)
+             // In milliseconds, as CDR reports print the pulse.
+             return rec(k).pulseEnd ? tr("%1 ms").arg(*rec(k).pulseEnd * 1000.0, 0, 'f', 0)
                                     : tr("(delta-V given)");
          }},
         {tr("R = [a b; c d]"),
