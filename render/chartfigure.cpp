@@ -64,7 +64,7 @@ void ChartFigure::styleSeries(const Styled& s)
     case Stroke::Bold: {
         QPen pen(c, pt(s.stroke == Stroke::Bold ? style().boldPt : style().linePt), s.pen);
         pen.setCapStyle(Qt::FlatCap);
-        static_cast<QXYSeries*>(s.series)->setPen(pen);
+        static_cast<QXYSeries*>(s.series)->setPen(style().dataPen(pen, unitsPerPoint()));
         break;
     }
     case Stroke::Area: {

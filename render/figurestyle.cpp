@@ -38,7 +38,43 @@ FigureStyle FigureStyle::print()
     s.linePt = 1.0;
     s.boldPt = 1.6;
     s.thinPt = 0.6;
+    s.minDataPt = 0.75;
     return s;
+}
+
+QPen FigureStyle::dataPen(QPen pen, double unitsPerPoint) const
+{
+    if (minDataPt <= 0.0 || pen.style() == Qt::NoPen)
+        return pen;
+    const double width = std::max(pen.widthF(), minDataPt * unitsPerPoint);
+    pen.setWidthF(width);
+    // Qt's patterns are in pen widths (a dot is one width long): on paper the pattern is
+    // set in points so that a 0.75 pt dotted bound still prints as dots.
+    const double dash = 4.5, dot = 1.2, gap = 2.2;
+    QList<qreal> pattern;
+    switch (pen.style()) {
+    case Qt::DashLine:
+        pattern = {dash, gap};
+        break;
+    case Qt::DotLine:
+        pattern = {dot, gap};
+        break;
+    case Qt::DashDotLine:
+        pattern = {dash, gap, dot, gap};
+        break;
+    case Qt::DashDotDotLine:
+        pattern = {dash, gap, dot, gap, dot, gap};
+        break;
+    default:
+        return pen;
+    }
+    const double perWidth = unitsPerPoint / width;
+    for (qreal& v : pattern)
+        v *= perWidth;
+    // Flat ends: the dash lengths are the pattern's, not lengthened by round caps.
+    pen.setCapStyle(Qt::FlatCap);
+    pen.setDashPattern(pattern);
+    return pen;
 }
 
 QColor FigureStyle::mix(double amount) const

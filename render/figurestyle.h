@@ -8,6 +8,7 @@
 #include <QColor>
 #include <QFont>
 #include <QPalette>
+#include <QPen>
 #include <QString>
 
 class QPainter;
@@ -25,11 +26,20 @@ struct FigureStyle {
     double linePt = 1.2;   ///< data curves
     double boldPt = 1.9;   ///< the main curve of a chart
     double thinPt = 0.75;  ///< axes, ticks, frames, dimension lines
+    /// Paper: no data line thinner than this, and dash patterns in points that survive
+    /// printing (Qt's, in pen widths, shrink to specks on a thin printed line). 0 on screen,
+    /// which keeps its own weights and Qt's patterns.
+    double minDataPt = 0.0;
 
     /// For a widget: its palette and font (the font's point size sets the text sizes).
     static FigureStyle screen(const QPalette& palette, const QFont& font = QFont());
-    /// For paper: black on white, DejaVu Sans, slightly smaller text.
+    /// For paper: black on white, DejaVu Sans, slightly smaller text; data lines of at
+    /// least 0.75 pt with print dash patterns (dashes 4.5 pt long, dots 1.2 pt).
     static FigureStyle print();
+
+    /// `pen` (a data line, its width in painter units) as this target draws it: on paper at
+    /// least minDataPt wide, a dashed or dotted style given a pattern measured in points.
+    QPen dataPen(QPen pen, double unitsPerPoint) const;
 
     QColor background() const { return palette.color(QPalette::Base); }
     QColor foreground() const { return palette.color(QPalette::Text); }

@@ -354,7 +354,8 @@ void SceneFigure::draw(QPainter* p)
     for (const Stroke& s : m_strokes) {
         const QColor c = s.colour.isValid() ? st.ink(s.colour) : st.muted();
         p->setPen(s.pen == Qt::NoPen ? QPen(Qt::NoPen)
-                                     : roundPen(c, pt(s.widthPt * lineScale), s.pen));
+                                     : st.dataPen(roundPen(c, pt(s.widthPt * lineScale), s.pen),
+                                                  unitsPerPoint()));
         if (s.fillAlpha == 255 && !s.colour.isValid())
             p->setBrush(st.subtle()); // the ground
         else if (s.fillAlpha > 0) {

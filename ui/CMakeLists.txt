@@ -45,10 +45,15 @@ add_library(trajecta_report STATIC
   report/reporttext.h report/reporttext.cpp
   report/pedestriansection.h report/pedestriansection.cpp
   report/edrsection.h report/edrsection.cpp
+  report/appendix.h report/appendix.cpp
   report/reportwriter.h report/reportwriter.cpp)
 target_link_libraries(trajecta_report
   PUBLIC trajecta_ui_document Trajecta::Render Qt6::Gui
   PRIVATE Qt6::PrintSupport)
+# The build the reproducibility appendix states.
+target_compile_definitions(trajecta_report PRIVATE
+  TRAJECTA_NLOPT_VERSION="${NLopt_VERSION}" TRAJECTA_EIGEN_VERSION="${Eigen3_VERSION}"
+  TRAJECTA_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 add_library(trajecta_ui STATIC
   mainwindow.h mainwindow.cpp)

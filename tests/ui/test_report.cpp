@@ -13,12 +13,17 @@
 #include "output/pedestrianjson.h"
 #include "output/pedestrianreconstruction.h"
 #include "pedestrian/model.h"
+#include "report/reporttext.h"
 #include "report/reportwriter.h"
 #include "units/units.h"
 
 #include <QAction>
 #include <QFile>
 #include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QPainter>
 #include <QPrinter>
 #include <QProcess>
 #include <QRegularExpression>
@@ -121,6 +126,66 @@ QString quantityText(double si, core::Dimension d, core::UnitSystem units,
                                                        trajecta::ui::displayDecimals(d)));
 }
 
+/// Page `page`'s text only (pdftotext -f -l), white space as in pdfText.
+QString pdfPageText(const QString& pdf, int page)
+{
+    QProcess p;
+    // -raw: in the order drawn, so that a table cell's wrapped lines stay together.
+    p.start(QStringLiteral("pdftotext"),
+            {QStringLiteral("-raw"), QStringLiteral("-f"), QString::number(page),
+             QStringLiteral("-l"), QString::number(page), pdf, QStringLiteral("-")});
+    if (!p.waitForFinished(30000) || p.exitCode() != 0)
+        return {};
+    return QString::fromUtf8(p.readAllStandardOutput())
+        .replace(QRegularExpression(QStringLiteral("\\s+")), QStringLiteral(" "));
+}
+
+QString toolOutput(const QString& tool, const QStringList& args)
+{
+    QProcess p;
+    p.start(tool, args);
+    if (!p.waitForFinished(30000))
+        return {};
+    return QString::fromUtf8(p.readAllStandardOutput());
+}
+
+/// The report's text up to its verbatim copy of the case file (the appendix's last block,
+/// which holds the file's own units).
+QString withoutVerbatimCase(const QString& text)
+{
+    const qsizetype at = text.indexOf(QStringLiteral("Case file as read (verbatim)"));
+    return at < 0 ? text : text.left(at);
+}
+
+/// The metric unit symbols found in `text`: none may be in an imperial report.
+QStringList metricUnits(const QString& text)
+{
+    QStringList found;
+    const QRegularExpression unit(
+        QStringLiteral("\\d (m|m/s|km/h|kg|N|N·s|kg·m²|m/s²)(?![\\w/²·])(?! L WB)"));
+    for (auto it = unit.globalMatch(text); it.hasNext();) {
+        const auto m = it.next();
+        found << text.mid(std::max<qsizetype>(0, m.capturedStart() - 12), 24);
+    }
+    found.removeDuplicates();
+    return found;
+}
+
+/// A run-output value ({"value", "unit"} or a number with the unit beside it) in SI.
+double cliSI(const QJsonValue& v, const QString& unit = {})
+{
+    if (v.isObject())
+        return core::toSI(v[QStringLiteral("value")].toDouble(),
+                          v[QStringLiteral("unit")].toString().toStdString());
+    return core::toSI(v.toDouble(), unit.toStdString());
+}
+
+/// 50 dpi page rasters differ where a channel moves by more than this (antialiasing and
+/// font hinting stay inside it) ...
+constexpr int kGoldenChannelTolerance = 48;
+/// ... and a page matches its reference when at most this share of its pixels differ.
+constexpr double kGoldenPixelShare = 0.002;
+
 bool writeReport(const QString& casePath, const QString& pdf, ReportOptions o = {})
 {
     const core::Case c = core::readCaseFile(casePath.toStdString());
@@ -152,16 +217,33 @@ private slots:
     void cliWritesReportWithoutDisplay();
     void cliBadFileWritesNothing_data();
     void cliBadFileWritesNothing();
+    void summaryIsTheCliRun_data();
+    void summaryIsTheCliRun();
+    void imperialHasNoMetricUnit();
+    void archivalPdf();
+    void goldenPages_data();
+    void goldenPages();
+    void movedFigureFailsGoldenPages();
     void exportFromMainWindow();
     void printerTakesTheSamePath();
 
 private:
+    /// Rasterises every page of `pdf` at 50 dpi into `dir` ("page-1.png", ...).
+    QStringList rasterise(const QString& pdf, const QString& dir);
+    /// Compares the pages with tests/golden/report/<name>-<n>.png; a differing page writes
+    /// <name>-<n>-diff.png next to the test's output. Returns the failures ("" if none).
+    QString compareGolden(const QString& name, const QStringList& pages, const QString& dir);
     QTemporaryDir m_dir;
 };
 
 void TestReport::initTestCase()
 {
     QVERIFY(m_dir.isValid());
+    // TRAJECTA_KEEP_TEST_OUTPUT=1 keeps the PDFs and page rasters to look at.
+    if (qEnvironmentVariableIntValue("TRAJECTA_KEEP_TEST_OUTPUT")) {
+        m_dir.setAutoRemove(false);
+        qInfo("report test output kept in %s", qPrintable(m_dir.path()));
+    }
     for (const char* tool : {"pdftotext", "pdftoppm", "pdfinfo", "pdfimages"})
         if (QStandardPaths::findExecutable(QString::fromLatin1(tool)).isEmpty())
             QSKIP("poppler-utils (pdftotext, pdftoppm, pdfinfo, pdfimages) is needed to read the "
@@ -288,12 +370,15 @@ void TestReport::metricHasNoImperialUnit()
     const QString text = pdfText(pdf);
     QVERIFY(text.contains(QStringLiteral(" m ")));
     QVERIFY(text.contains(QStringLiteral("km/h")));
-    const QStringList found = imperialUnits(withoutCaseNotes(text, c));
+    // The appendix's verbatim copy of the case file keeps the file's own units.
+    const QStringList found = imperialUnits(withoutCaseNotes(withoutVerbatimCase(text), c));
     QVERIFY2(found.isEmpty(), qPrintable(found.join(", ")));
     // The check finds them in the imperial report.
     o.run.units = core::UnitSystem::Imperial;
     QVERIFY(writeReport(casePath, pdf, o));
-    QVERIFY(imperialUnits(withoutCaseNotes(pdfText(pdf), c)).contains(QStringLiteral("mph")));
+    QVERIFY(!imperialUnits(withoutCaseNotes(withoutVerbatimCase(pdfText(pdf)), c))
+                 .filter(QRegularExpression(QStringLiteral("^mph")))
+                 .isEmpty());
 }
 
 void TestReport::warningsAreTheRunsWarnings()
@@ -480,6 +565,284 @@ void TestReport::cliBadFileWritesNothing()
     QVERIFY(!QFile::exists(nowhere));
     // No output named: a usage error.
     QCOMPARE(runCli({QStringLiteral("report"), kS8}).exitCode, 2);
+}
+
+void TestReport::summaryIsTheCliRun_data()
+{
+    QTest::addColumn<QString>("casePath");
+    QTest::addColumn<QString>("samples");
+    QTest::newRow("S8") << kS8 << QStringLiteral("2000");
+    QTest::newRow("IPTM") << kIptm << QStringLiteral("3000");
+}
+
+void TestReport::summaryIsTheCliRun()
+{
+    // Page 1 states the conclusions; the appendix prints the case file's SHA-256 and the
+    // `trajecta-cli run` command; running that command gives the very numbers of page 1.
+    QFETCH(QString, casePath);
+    QFETCH(QString, samples);
+    const QString pdf =
+        m_dir.filePath(QStringLiteral("summary-%1.pdf").arg(QTest::currentDataTag()));
+    ReportOptions o;
+    o.run.samples = samples.toULongLong();
+    QVERIFY(writeReport(casePath, pdf, o));
+    const QString text = pdfText(pdf);
+    const QString page1 = pdfPageText(pdf, 1);
+    QVERIFY2(page1.contains(QStringLiteral("Summary of conclusions")), qPrintable(page1));
+    QVERIFY(page1.contains(QStringLiteral("What limits these conclusions")));
+
+    // The SHA-256 printed is sha256sum's.
+    const QString sum = toolOutput(QStringLiteral("sha256sum"), {casePath}).section(' ', 0, 0);
+    QCOMPARE(sum.size(), 64);
+    QVERIFY2(text.contains(sum), qPrintable(sum));
+
+    // The printed run command, run in the case file's folder.
+    const auto m = QRegularExpression(QStringLiteral("trajecta-cli run (\\S+) --units (\\w+) "
+                                                     "--samples (\\d+) --seed (\\d+)"))
+                       .match(text);
+    QVERIFY2(m.hasMatch(), qPrintable(text.right(3000)));
+    QCOMPARE(m.captured(1), QFileInfo(casePath).fileName());
+    QCOMPARE(m.captured(3), samples);
+    trajecta::testing::CliSetup setup;
+    setup.workingDirectory = QFileInfo(casePath).absolutePath();
+    const CliRun run = runCli({QStringLiteral("run"), m.captured(1), QStringLiteral("--units"),
+                               m.captured(2), QStringLiteral("--samples"), m.captured(3),
+                               QStringLiteral("--seed"), m.captured(4)},
+                              QProcessEnvironment::systemEnvironment(), setup);
+    QVERIFY2(run.exitCode == 0 || run.exitCode == 3, run.err.constData());
+    const QJsonObject json = QJsonDocument::fromJson(run.out).object();
+    QVERIFY(!json.isEmpty());
+    const core::UnitSystem units = core::parseUnitSystem(m.captured(2).toStdString());
+    using T = trajecta::ui::ReportText;
+    using core::Dimension;
+    const auto road = core::SpeedStyle::Road;
+    QStringList expected;
+    if (json.contains(QStringLiteral("pedestrian"))) {
+        const QJsonObject ped = json[QStringLiteral("pedestrian")].toObject();
+        auto both = [&](double si) {
+            return QStringLiteral("%1 (%2)").arg(T::value(si, Dimension::Speed, units),
+                                                 T::value(si, Dimension::Speed, units, road));
+        };
+        expected << both(cliSI(ped[QStringLiteral("inputs")][QStringLiteral("vc0")]));
+        const QJsonObject typeI = ped[QStringLiteral("typeI")][QStringLiteral("checks")].toObject();
+        QVERIFY(!typeI.isEmpty());
+        for (const QJsonValue v : typeI)
+            expected << both(cliSI(v));
+        const QJsonObject mc =
+            ped[QStringLiteral("uncertainty")][QStringLiteral("montecarlo")].toObject();
+        const QString unit = mc[QStringLiteral("unit")].toString();
+        for (const char* key : {"best", "p05", "p95"})
+            expected << T::value(cliSI(mc[QLatin1String(key)], unit), Dimension::Length, units);
+    }
+    if (json.contains(QStringLiteral("edr"))) {
+        const QJsonArray recorders =
+            json[QStringLiteral("edr")][QStringLiteral("recorders")].toArray();
+        QVERIFY(!recorders.isEmpty());
+        for (const QJsonValue r : recorders) {
+            const QJsonObject mc = r[QStringLiteral("montecarlo")].toObject();
+            expected << T::quantity(cliSI(r[QStringLiteral("closing_speed")]), Dimension::Speed,
+                                    units, road);
+            for (const char* key : {"dv_cg", "closing_speed"}) {
+                const QJsonObject d = mc[QLatin1String(key)].toObject();
+                const QString unit = d[QStringLiteral("unit")].toString();
+                for (const char* p : {"p05", "p95"})
+                    expected << T::quantity(cliSI(d[QLatin1String(p)], unit), Dimension::Speed,
+                                            units, road);
+            }
+        }
+    }
+    QVERIFY(!expected.isEmpty());
+    for (const QString& e : expected)
+        QVERIFY2(page1.contains(e), qPrintable(e + QStringLiteral(" not on page 1: ") + page1));
+    // The metadata carry the hash too.
+    QVERIFY(toolOutput(QStringLiteral("pdfinfo"), {QStringLiteral("-meta"), pdf}).contains(sum));
+}
+
+void TestReport::imperialHasNoMetricUnit()
+{
+    // One speed unit per report: an imperial report names no metric unit outside the
+    // verbatim case file, and gives the road speed beside every impact speed.
+    for (const QString& path : {kS8, kIptm}) {
+        const QString pdf = m_dir.filePath(QFileInfo(path).baseName() + QStringLiteral("-imp.pdf"));
+        ReportOptions o;
+        o.run.units = core::UnitSystem::Imperial;
+        o.run.samples = 500;
+        QVERIFY(writeReport(path, pdf, o));
+        const core::Case c = core::readCaseFile(path.toStdString());
+        const QString text = withoutCaseNotes(withoutVerbatimCase(pdfText(pdf)), c);
+        const QStringList found = metricUnits(text);
+        QVERIFY2(found.isEmpty(), qPrintable(found.join(" | ")));
+        // The check finds them in the metric report.
+        o.run.units = core::UnitSystem::Metric;
+        QVERIFY(writeReport(path, pdf, o));
+        QVERIFY(!metricUnits(withoutVerbatimCase(pdfText(pdf))).isEmpty());
+        QVERIFY(imperialUnits(withoutCaseNotes(withoutVerbatimCase(pdfText(pdf)), c)).isEmpty());
+    }
+    const QString pdf = m_dir.filePath(QStringLiteral("s8-imp.pdf"));
+    ReportOptions o;
+    o.run.samples = 500;
+    QVERIFY(writeReport(kS8, pdf, o));
+    const QString text = pdfText(pdf);
+    // Every ft/s speed of an impact (the Type I table, the summary, v_c0) has its mph beside it.
+    const QRegularExpression lone(QStringLiteral("Type I: [^)]*? \\d+\\.\\d+ ft/s(?! \\()"));
+    QVERIFY(!lone.match(text).hasMatch());
+    QVERIFY(text.contains(
+        QRegularExpression(QStringLiteral("\\d+\\.\\d+ ft/s \\(\\d+\\.\\d+ mph\\)"))));
+}
+
+void TestReport::archivalPdf()
+{
+    // PDF/A-1b: declared in the XMP metadata, every font embedded; the metadata name the
+    // case, its investigator and the case file's hash.
+    const QString pdf = m_dir.filePath(QStringLiteral("archival.pdf"));
+    core::Case c = core::readCaseFile(kS8.toStdString());
+    c.investigator = "A. N. Investigator";
+    ReportOptions o;
+    o.run.samples = 500;
+    o.caseFileName = QFileInfo(kS8).fileName();
+    ReportWriter w(c, o);
+    QVERIFY(w.writePdf(pdf, nullptr));
+    const QString meta = toolOutput(QStringLiteral("pdfinfo"), {QStringLiteral("-meta"), pdf});
+    QVERIFY2(meta.contains(w.caseHash()), qPrintable(meta));
+    QVERIFY2(meta.contains(QRegularExpression(QStringLiteral("pdfaid:part[>=\"]+1"))),
+             qPrintable(meta));
+    QVERIFY2(meta.contains(QRegularExpression(QStringLiteral("pdfaid:conformance[>=\"]+B"))),
+             qPrintable(meta));
+    QVERIFY(meta.contains(QString::fromStdString(c.title)));
+    QVERIFY2(meta.contains(QString::fromStdString(c.investigator)), qPrintable(meta));
+    const QString fonts = toolOutput(QStringLiteral("pdffonts"), {pdf});
+    const QStringList rows = fonts.split('\n', Qt::SkipEmptyParts).mid(2);
+    QVERIFY2(!rows.isEmpty(), qPrintable(fonts));
+    for (const QString& row : rows) {
+        // name type encoding emb sub uni object ID: "emb" is the 4th column from the end
+        // but one (object and generation numbers end the row).
+        const QStringList cols = row.simplified().split(' ');
+        QVERIFY2(cols.size() >= 7 && cols[cols.size() - 5] == QStringLiteral("yes"),
+                 qPrintable(row));
+    }
+}
+
+QStringList TestReport::rasterise(const QString& pdf, const QString& dir)
+{
+    QDir().mkpath(dir);
+    QProcess p;
+    p.start(QStringLiteral("pdftoppm"), {QStringLiteral("-png"), QStringLiteral("-r"),
+                                         QStringLiteral("50"), pdf, dir + QStringLiteral("/page")});
+    if (!p.waitForFinished(60000) || p.exitCode() != 0)
+        return {};
+    QStringList pages;
+    const QStringList files =
+        QDir(dir).entryList({QStringLiteral("page-*.png")}, QDir::Files, QDir::Name);
+    // pdftoppm pads the page number to the width of the last one: sort by number.
+    std::vector<std::pair<int, QString>> numbered;
+    for (const QString& f : files)
+        numbered.emplace_back(f.section('-', 1).section('.', 0, 0).toInt(), dir + '/' + f);
+    std::sort(numbered.begin(), numbered.end());
+    for (const auto& [n, f] : numbered)
+        pages << f;
+    return pages;
+}
+
+QString TestReport::compareGolden(const QString& name, const QStringList& pages, const QString& dir)
+{
+    const QString golden = QStringLiteral(TRAJECTA_SOURCE_DIR "/tests/golden/report");
+    if (qEnvironmentVariableIntValue("TRAJECTA_UPDATE_GOLDEN")) {
+        QDir().mkpath(golden);
+        for (const QString& f : QDir(golden).entryList({name + QStringLiteral("-*.png")}))
+            QFile::remove(golden + '/' + f);
+        for (int k = 0; k < pages.size(); ++k)
+            QFile::copy(pages[k], golden + QStringLiteral("/%1-%2.png").arg(name).arg(k + 1));
+        return {};
+    }
+    QStringList failures;
+    const int references =
+        QDir(golden).entryList({name + QStringLiteral("-*.png")}, QDir::Files).size();
+    if (references != pages.size())
+        failures << QStringLiteral("%1 pages, %2 references").arg(pages.size()).arg(references);
+    for (int k = 0; k < pages.size() && k < references; ++k) {
+        const QImage page = QImage(pages[k]).convertToFormat(QImage::Format_RGB32);
+        const QImage ref = QImage(golden + QStringLiteral("/%1-%2.png").arg(name).arg(k + 1))
+                               .convertToFormat(QImage::Format_RGB32);
+        if (page.size() != ref.size()) {
+            failures << QStringLiteral("page %1: size differs").arg(k + 1);
+            continue;
+        }
+        // The footer's band (date and time of the run) is not compared: its bottom 20 mm.
+        const int footerTop = page.height() - int(std::lround(20.0 / 25.4 * 50.0));
+        QImage diff(page.size(), QImage::Format_RGB32);
+        diff.fill(Qt::white);
+        qint64 differing = 0;
+        for (int y = 0; y < footerTop; ++y)
+            for (int x = 0; x < page.width(); ++x) {
+                const QRgb a = page.pixel(x, y), b = ref.pixel(x, y);
+                const int d =
+                    std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                              std::abs(qBlue(a) - qBlue(b))});
+                if (d > kGoldenChannelTolerance) {
+                    ++differing;
+                    diff.setPixel(x, y, qRgb(220, 0, 0));
+                } else if (qGray(b) < 200) {
+                    diff.setPixel(x, y, qRgb(190, 190, 190));
+                }
+            }
+        const double share = double(differing) / (double(page.width()) * footerTop);
+        if (share > kGoldenPixelShare) {
+            const QString out = dir + QStringLiteral("/%1-%2-diff.png").arg(name).arg(k + 1);
+            diff.save(out);
+            failures << QStringLiteral("page %1: %2 % of the pixels differ (difference image %3)")
+                            .arg(k + 1)
+                            .arg(100.0 * share, 0, 'f', 2)
+                            .arg(out);
+        }
+    }
+    return failures.join(QStringLiteral("; "));
+}
+
+void TestReport::goldenPages_data()
+{
+    QTest::addColumn<QString>("casePath");
+    QTest::addColumn<QString>("name");
+    QTest::newRow("S8") << kS8 << QStringLiteral("s8");
+    QTest::newRow("IPTM") << kIptm << QStringLiteral("iptm");
+}
+
+void TestReport::goldenPages()
+{
+    // Every page of the bundled S8 and IPTM reports against the committed 50 dpi rasters
+    // (tests/README.md: "Golden report pages"). Fixed samples, seed, paper and run date.
+    QFETCH(QString, casePath);
+    QFETCH(QString, name);
+    const QString pdf = m_dir.filePath(name + QStringLiteral("-golden.pdf"));
+    ReportOptions o;
+    o.run.samples = 2000;
+    o.run.seed = 1;
+    o.runTime = QDateTime(QDate(2026, 1, 2), QTime(3, 4), Qt::UTC);
+    QVERIFY(writeReport(casePath, pdf, o));
+    const QStringList pages = rasterise(pdf, m_dir.filePath(name + QStringLiteral("-pages")));
+    QVERIFY(!pages.isEmpty());
+    const QString failures = compareGolden(name, pages, QDir::currentPath());
+    QVERIFY2(failures.isEmpty(), qPrintable(failures));
+}
+
+void TestReport::movedFigureFailsGoldenPages()
+{
+    // The comparison sees a figure moved by 4 mm (the test-only offset).
+    if (qEnvironmentVariableIntValue("TRAJECTA_UPDATE_GOLDEN"))
+        QSKIP("updating the references");
+    const QString pdf = m_dir.filePath(QStringLiteral("s8-moved.pdf"));
+    ReportOptions o;
+    o.run.samples = 2000;
+    o.run.seed = 1;
+    o.runTime = QDateTime(QDate(2026, 1, 2), QTime(3, 4), Qt::UTC);
+    o.testFigureOffsetMm = 4.0;
+    QVERIFY(writeReport(kS8, pdf, o));
+    const QString moved = m_dir.filePath(QStringLiteral("moved"));
+    const QStringList pages = rasterise(pdf, m_dir.filePath(QStringLiteral("moved-pages")));
+    QDir().mkpath(moved);
+    const QString failures = compareGolden(QStringLiteral("s8"), pages, moved);
+    QVERIFY2(failures.contains(QStringLiteral("pixels differ")), qPrintable(failures));
+    // The difference image is written next to the output.
+    QVERIFY(!QDir(moved).entryList({QStringLiteral("s8-*-diff.png")}).isEmpty());
 }
 
 void TestReport::exportFromMainWindow()

@@ -2,6 +2,7 @@
 
 #include "edr/casemap.h"
 #include "render/edrheatmapfigure.h"
+#include "render/histogramfigure.h"
 #include "report/reporttext.h"
 
 #include <cmath>
@@ -43,8 +44,97 @@ EdrSection::EdrSection(const core::EdrCase& edr, const core::EdrAnalysis* analys
                        core::UnitSystem units)
     : m_case(edr), m_analysis(analysis), m_units(units)
 {
-    if (m_analysis)
+    if (m_analysis) {
         prepareMaps();
+        prepareHistograms();
+    }
+}
+
+void EdrSection::prepareHistograms()
+{
+    for (const core::EdrRecorderAnalysis& r : m_analysis->recorders) {
+        if (!r.montecarlo || r.montecarlo->accepted == 0) {
+            m_histograms.emplace_back();
+            continue;
+        }
+        std::vector<std::shared_ptr<render::HistogramFigure>> panels;
+        for (core::EdrOutput o :
+             {core::EdrOutput::DvCgX, core::EdrOutput::DvCgY, core::EdrOutput::ClosingSpeed}) {
+            auto h = std::make_shared<render::HistogramFigure>();
+            h->setData(render::HistogramFigureData::fromEdr(*r.montecarlo, o), m_units);
+            panels.push_back(h);
+        }
+        // Three panels side by side in one figure: they read together and take a third of
+        // the page three figures would.
+        ReportFigure f;
+        f.aspect = panels.front()->preferredAspect() / double(panels.size()) * 1.25;
+        f.paint = [panels](QPainter& p, const QRectF& r) {
+            const double w = r.width() / double(panels.size());
+            for (std::size_t k = 0; k < panels.size(); ++k)
+                panels[k]->paint(&p, QRectF(r.left() + double(k) * w, r.top(), w, r.height()));
+        };
+        m_histograms.push_back(f);
+    }
+}
+
+QString EdrSection::withRange(double best, const core::EdrRecorderAnalysis& r,
+                              core::EdrOutput o) const
+{
+    auto f = [&](double v) { return o == core::EdrOutput::Pdof ? angle(v) : speed(v); };
+    if (!r.montecarlo || r.montecarlo->accepted == 0)
+        return f(best);
+    const core::EdrDistribution& d = (*r.montecarlo)[o];
+    return tr("%1 (p05 – p95: %2 – %3)").arg(f(best), f(d.p05), f(d.p95));
+}
+
+void EdrSection::summary(ReportLayout& l) const
+{
+    l.subheading(tr("EDR delta-V, corrected to the centre of gravity"));
+    if (!m_analysis) {
+        l.paragraph(tr("Not computed: the analysis shown does not cover the EDR section."),
+                    ReportLayout::font(9.5), 4, ReportLayout::warningColour());
+        return;
+    }
+    ReportTable t{{tr("Recorder"), tr("|CG delta-V|"), tr("PDOF"), tr("Closing speed")},
+                  {},
+                  {1.3, 2.4, 2.4, 2.4}};
+    for (const core::EdrRecorderAnalysis& r : m_analysis->recorders) {
+        const QString name = tr("%1 (vehicle %2)").arg(qs(r.name)).arg(r.vehicle);
+        if (r.status != core::EdrStatus::Ok) {
+            t.rows.push_back({name, qs(core::edrStatusMessage(r.status)), QString(), QString()});
+            continue;
+        }
+        const core::EdrChainResult& ch = r.chain;
+        const core::Vec2 dv = ch.dvCg[r.vehicle - 1];
+        t.rows.push_back({name, withRange(std::hypot(dv.x, dv.y), r, core::EdrOutput::DvCg),
+                          withRange(ch.pdof, r, core::EdrOutput::Pdof),
+                          withRange(ch.closingSpeed, r, core::EdrOutput::ClosingSpeed)});
+    }
+    l.table(t);
+    if (!m_analysis->pairs.empty()) {
+        QStringList lines;
+        for (const core::EdrRecorderPair& p : m_analysis->pairs)
+            lines << tr("Closing speed from recorders %1 and %2: %3 (along the PDOF %4).")
+                         .arg(qs(m_analysis->recorders[p.recorder1].name),
+                              qs(m_analysis->recorders[p.recorder2].name), speed(p.closingSpeed),
+                              speed(p.closingPdof));
+        l.list(lines, false);
+    }
+}
+
+QStringList EdrSection::warningLines() const
+{
+    QStringList out;
+    if (!m_analysis)
+        return out;
+    for (const core::Diagnostic& x : m_analysis->diagnostics)
+        if (x.severity != core::Severity::Note)
+            out << T::diagnostic(x, m_units);
+    for (const core::EdrRecorderAnalysis& r : m_analysis->recorders)
+        for (const core::Diagnostic& x : r.diagnostics)
+            if (x.severity != core::Severity::Note)
+                out << tr("recorder %1: %2").arg(qs(r.name), T::diagnostic(x, m_units));
+    return out;
 }
 
 void EdrSection::diagnosticList(ReportLayout& l, const core::Diagnostics& d) const
@@ -260,13 +350,21 @@ void EdrSection::monteCarlo(ReportLayout& l, const core::EdrRecorderAnalysis& r)
         return;
     const core::EdrMonteCarloResult& mc = *r.montecarlo;
     l.table(monteCarloTable(mc));
-    l.paragraph(tr("%1 samples drawn, %2 accepted, %3 refused by the correction, %4 removed "
-                   "by the selection cuts%5.")
-                    .arg(mc.samples)
+    l.paragraph(tr("%n samples drawn, %1 accepted, %2 refused by the correction, %3 removed "
+                   "by the selection cuts%4.",
+                   nullptr, static_cast<int>(mc.samples))
                     .arg(mc.accepted)
                     .arg(mc.failed)
                     .arg(mc.cut)
                     .arg(r.corridorSampled ? tr("; the recorder corridor is sampled") : QString()));
+    const std::size_t index = std::size_t(&r - m_analysis->recorders.data());
+    if (index < m_histograms.size() && m_histograms[index])
+        l.figure(*m_histograms[index],
+                 tr("Figure %1. Monte Carlo of recorder %2: distributions of \u0394v_x^CG, "
+                    "\u0394v_y^CG and the closing speed, with the best estimate, the 5th, 50th "
+                    "and 95th percentiles and the range.")
+                     .arg(l.nextFigureNumber())
+                     .arg(qs(r.name)));
 }
 
 void EdrSection::pairs(ReportLayout& l) const

@@ -13,6 +13,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <optional>
 #include <vector>
 
 namespace trajecta::ui {
@@ -27,6 +28,12 @@ public:
 
     /// Writes the section; its maps take the layout's next figure numbers.
     void write(ReportLayout& l) const;
+    /// The conclusions for the summary page: each recorder's CG delta-V, PDOF and closing
+    /// speed with their Monte Carlo ranges, and the closing speed from both vehicles, in
+    /// the same words and digits as the body.
+    void summary(ReportLayout& l) const;
+    /// The warnings and errors that limit the EDR conclusions (case-wide and per recorder).
+    QStringList warningLines() const;
 
 private:
     struct Map {
@@ -45,6 +52,9 @@ private:
     void maps(ReportLayout& l) const;
     void warnings(ReportLayout& l) const;
     void prepareMaps();
+    void prepareHistograms();
+    /// "best (p05 – p95)" of one output, the Monte Carlo's range when it ran.
+    QString withRange(double best, const core::EdrRecorderAnalysis& r, core::EdrOutput o) const;
 
     QString speed(double si) const;
     QString length(double si) const;
@@ -59,6 +69,9 @@ private:
     const core::EdrAnalysis* m_analysis;
     core::UnitSystem m_units;
     std::vector<Map> m_maps;
+    /// Per recorder: its Monte Carlo histograms (Δv_x^CG, Δv_y^CG, closing speed) side by
+    /// side, when its Monte Carlo accepted samples.
+    std::vector<std::optional<ReportFigure>> m_histograms;
 };
 
 } // namespace trajecta::ui

@@ -1,5 +1,6 @@
 #include "report/pedestriansection.h"
 
+#include "document/diagnostictext.h"
 #include "pedestrian/rules.h"
 #include "render/histogramfigure.h"
 #include "render/scenefigure.h"
@@ -10,7 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <string_view>
 
 namespace trajecta::ui {
 
@@ -166,6 +169,11 @@ QString PedestrianSection::speedBoth(double si) const
                                          quantity(si, Dimension::Speed, core::SpeedStyle::Road));
 }
 
+QString PedestrianSection::valueOf(double si, Dimension d) const
+{
+    return d == Dimension::Speed ? speedBoth(si) : quantity(si, d);
+}
+
 QStringList PedestrianSection::texts(const core::Diagnostics& d) const
 {
     QStringList out;
@@ -262,12 +270,13 @@ void PedestrianSection::inputs(ReportLayout& l) const
         const auto it = m_case.inputs.find(rule.name);
         QString value = tr("missing"), unc = T::uncertainty({}, rule.dimension, m_units);
         if (m_analysis.inputs)
-            value = T::quantity((*m_analysis.inputs).*rule.member, rule.dimension, m_units);
+            value = valueOf((*m_analysis.inputs).*rule.member, rule.dimension);
         else if (it != m_case.inputs.end())
-            value = T::quantity(it->second.si(), rule.dimension, m_units);
+            value = valueOf(it->second.si(), rule.dimension);
         if (it != m_case.inputs.end())
             unc = T::uncertainty(it->second, rule.dimension, m_units);
-        t.rows.push_back({T::symbol(qs(rule.symbol)), qs(rule.label), value, unc,
+        t.rows.push_back({T::symbol(qs(rule.symbol)),
+                          QCoreApplication::translate("Quantity", rule.label), value, unc,
                           sourceNote(m_analysis.inputSources[k])});
     }
     l.table(t);
@@ -296,7 +305,8 @@ void PedestrianSection::outputs(ReportLayout& l) const
             measured = T::quantity(m->second.si(), rule.dimension, m_units);
             residual = T::quantity(model - m->second.si(), rule.dimension, m_units);
         }
-        t.rows.push_back({T::symbol(qs(rule.symbol)), qs(rule.label),
+        t.rows.push_back({T::symbol(qs(rule.symbol)),
+                          QCoreApplication::translate("Quantity", rule.label),
                           T::quantity(model, rule.dimension, m_units), measured, residual});
     }
     l.table(t);
@@ -375,10 +385,9 @@ void PedestrianSection::fitParameters(ReportLayout& l, const core::PedestrianFit
             return T::value(lo, p.dimension, m_units).section(' ', 0, 0) + " – " +
                    T::value(hi, p.dimension, m_units);
         };
-        QString determined = p.determined ? tr("yes") : tr("NO");
-        if (p.atBound)
-            determined += ", " + tr("at bound");
-        t.rows.push_back({symbolOf(p.name), quantity(p.value, p.dimension), range(p.lo, p.hi),
+        // The fit panel's words (document/diagnostictext.h): one answer in both places.
+        const QString determined = fitDeterminedText(p);
+        t.rows.push_back({symbolOf(p.name), valueOf(p.value, p.dimension), range(p.lo, p.hi),
                           range(p.profileLo, p.profileHi), quantity(p.stdError, p.dimension),
                           determined,
                           p.determination ? T::diagnostic(*p.determination, m_units) : QString()});
@@ -445,16 +454,23 @@ QString PedestrianSection::typeOneCitation(core::TypeOneFormula f) const
         const std::string road =
             core::displayUnit(Dimension::Speed, m_units, core::SpeedStyle::Road);
         const double sp = core::toSI(40.6, "ft");
+        // The published coefficients (m/s per sqrt(m)) in this report's units, so that an
+        // imperial report names no metric unit: V = c sqrt(s) holds for c' = c sqrt(1 unit).
+        const std::string speedUnit = core::displayUnit(Dimension::Speed, m_units);
+        const std::string lengthUnit = core::displayUnit(Dimension::Length, m_units);
         QStringList c, v;
         for (F w : {F::WoodMinimum, F::WoodMean, F::WoodMaximum}) {
-            c << QString::number(core::woodCoefficient(w), 'g', 3);
+            const double coefficient = core::fromSI(core::woodCoefficient(w), speedUnit) *
+                                       std::sqrt(core::toSI(1.0, lengthUnit));
+            c << QString::number(coefficient, 'g', 3);
             v << T::number(core::fromSI(core::typeOneSpeed(w, sp), road));
         }
         return tr("D. P. Wood, C. K. Simms, \"A hybrid model for pedestrian impact and "
                   "projection\", Int. J. Crashworthiness 5(4), 2000: V = c_W sqrt(s_p), c_W = "
-                  "%1 m/s per sqrt(m) (minimum / mean / maximum; as published, s_p = %2 gives "
+                  "%1 %5 per sqrt(%6) (minimum / mean / maximum; as published, s_p = %2 gives "
                   "%3 %4)")
-            .arg(c.join(" / "), quantity(sp, Dimension::Length), v.join(", "), qs(road));
+            .arg(c.join(" / "), quantity(sp, Dimension::Length), v.join(", "), qs(road),
+                 qs(speedUnit), qs(lengthUnit));
     }
     default:
         return qs(core::typeOneSource(f));
@@ -471,14 +487,11 @@ void PedestrianSection::typeOne(ReportLayout& l) const
               "change H = %4.")
                .arg(quantity(t1.sp, Dimension::Length), qs(core::typeOneSourceName(t1.source)),
                     T::number(t1.parameters.mu), quantity(t1.parameters.H, Dimension::Length)));
-    ReportTable t{{tr("Formula"), tr("Impact speed"), tr("Source")}, {}, {2.4, 1.3, 4.0}};
-    const auto road = core::SpeedStyle::Road;
+    ReportTable t{{tr("Formula"), tr("Impact speed"), tr("Source")}, {}, {2.3, 1.8, 3.8}};
     for (const core::TypeOneResult& c : t1.checks)
-        t.rows.push_back(
-            {qs(c.label), quantity(c.speed, Dimension::Speed, road), typeOneCitation(c.formula)});
+        t.rows.push_back({qs(c.label), speedBoth(c.speed), typeOneCitation(c.formula)});
     if (t1.hanBrachVc0 && std::isfinite(*t1.hanBrachVc0))
-        t.rows.push_back({tr("Han-Brach (this case's v_c0)"),
-                          quantity(*t1.hanBrachVc0, Dimension::Speed, road),
+        t.rows.push_back({tr("Han-Brach (this case's v_c0)"), speedBoth(*t1.hanBrachVc0),
                           tr("I. Han and R. M. Brach, SAE 2001-01-0898")});
     l.table(t);
     diagnosticList(l, t1.notes);
@@ -574,14 +587,15 @@ void PedestrianSection::monteCarlo(ReportLayout& l, const core::MonteCarloResult
         {},
         {}};
     QStringList row;
-    for (double v :
-         {mc.best, mc.min, mc.p05.value, mc.p50.value, mc.p95.value, mc.max, mc.mean, mc.sd})
+    for (double v : {mc.best, mc.min, mc.p05.value, mc.p50.value, mc.p95.value, mc.max})
+        row << valueOf(v, d);
+    for (double v : {mc.mean, mc.sd})
         row << quantity(v, d);
     t.rows.push_back(row);
     l.table(t);
-    l.paragraph(tr("%1 samples drawn (seed %2), %3 valid, %4 outside the model's domain. 95 % "
-                   "confidence of the percentiles: p05 %5 – %6, p95 %7 – %8.")
-                    .arg(mc.requested)
+    l.paragraph(tr("%n samples drawn (seed %1), %2 valid, %3 outside the model's domain. 95 % "
+                   "confidence of the percentiles: p05 %4 – %5, p95 %6 – %7.",
+                   nullptr, static_cast<int>(mc.requested))
                     .arg(mc.seed)
                     .arg(mc.valid)
                     .arg(mc.outsideDomain)
@@ -660,6 +674,84 @@ QStringList PedestrianSection::warningLines() const
         if (error && *error)
             out << T::located(**error, m_units);
     return out;
+}
+
+QString PedestrianSection::typeTwoAgainstTypeOne() const
+{
+    if (!m_analysis.typeOne || !m_analysis.typeOne->hanBrachVc0)
+        return {};
+    const core::PedestrianTypeOneStage& t1 = *m_analysis.typeOne;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const core::TypeOneResult& c : t1.checks)
+        if (std::isfinite(c.speed)) {
+            lo = std::min(lo, c.speed);
+            hi = std::max(hi, c.speed);
+        }
+    const double v = *t1.hanBrachVc0;
+    if (!std::isfinite(v) || !(lo <= hi))
+        return {};
+    const QString where = v < lo   ? tr("below the range of the Type I formulas")
+                          : v > hi ? tr("above the range of the Type I formulas")
+                                   : tr("inside the range of the Type I formulas");
+    return tr("Type II against Type I: the Han-Brach impact speed %1 lies %2, %3 to %4, at "
+              "the throw distance s_p = %5 (%6). The Type I formulas describe the scatter of "
+              "test populations; the Han-Brach model is this case's.")
+        .arg(speedBoth(v), where, speedBoth(lo), speedBoth(hi), quantity(t1.sp, Dimension::Length),
+             qs(core::typeOneSourceName(t1.source)));
+}
+
+void PedestrianSection::summary(ReportLayout& l) const
+{
+    const core::PedestrianAnalysis& a = m_analysis;
+    l.subheading(tr("Pedestrian impact speed"));
+    ReportTable t{
+        {tr("Method"), tr("Best estimate"), tr("Range"), tr("From")}, {}, {2.4, 2.0, 2.6, 2.2}};
+    const auto& rules = core::pedestrianInputRules();
+    const auto vc0 = std::find_if(rules.begin(), rules.end(),
+                                  [](const auto& r) { return std::string_view(r.name) == "vc0"; });
+    const core::MonteCarloResult* mc =
+        a.uncertainty && a.uncertainty->montecarlo &&
+                a.uncertainty->montecarlo->status == core::MonteCarloResult::Status::Ok
+            ? &*a.uncertainty->montecarlo
+            : nullptr;
+    auto span = [this](double lo, double hi, Dimension d, const QString& what) {
+        return tr("%1: %2 – %3").arg(what, valueOf(lo, d), valueOf(hi, d));
+    };
+    if (a.inputs && vc0 != rules.end()) {
+        const std::size_t k = std::size_t(vc0 - rules.begin());
+        const QString source = sourceNote(a.inputSources[k]);
+        QString range = QStringLiteral("–");
+        if (mc && mc->quantity == "vc0")
+            range = span(mc->p05.value, mc->p95.value, Dimension::Speed, tr("p05 – p95"));
+        else if (a.fit && a.fit->result)
+            for (const core::FitParameterResult& p : a.fit->result->parameters)
+                if (p.name == "vc0" && std::isfinite(p.profileLo))
+                    range = span(p.profileLo, p.profileHi, Dimension::Speed, tr("profile"));
+        t.rows.push_back({tr("Han-Brach (Type II) v_c0"), speedBoth(a.inputs->vc0), range,
+                          source.isEmpty() ? tr("the case's input") : source});
+    }
+    if (mc && mc->quantity != "vc0")
+        t.rows.push_back(
+            {tr("Han-Brach Monte Carlo of %1").arg(symbolOf(mc->quantity)),
+             valueOf(mc->best, mc->dimension),
+             span(mc->p05.value, mc->p95.value, mc->dimension, tr("p05 – p95")),
+             tr("%n samples, seed %1", nullptr, static_cast<int>(mc->requested)).arg(mc->seed)});
+    if (a.skid && a.skid->speed)
+        t.rows.push_back({a.skid->lowerBound ? tr("Speed at the start of the skid (lower bound)")
+                                             : tr("Speed at the start of the skid"),
+                          speedBoth(*a.skid->speed), QStringLiteral("–"), tr("skid to impact")});
+    if (a.typeOne)
+        for (const core::TypeOneResult& c : a.typeOne->checks)
+            t.rows.push_back({tr("Type I: %1").arg(qs(c.label)), speedBoth(c.speed),
+                              QStringLiteral("–"),
+                              tr("s_p = %1").arg(quantity(a.typeOne->sp, Dimension::Length))});
+    if (t.rows.empty()) {
+        notComputed(l, {});
+        return;
+    }
+    l.table(t);
+    if (const QString compare = typeTwoAgainstTypeOne(); !compare.isEmpty())
+        l.paragraph(compare);
 }
 
 void PedestrianSection::warnings(ReportLayout& l) const

@@ -30,6 +30,12 @@ public:
 
     /// Writes the section; its figures take the layout's next figure numbers.
     void write(ReportLayout& l) const;
+    /// The conclusions for the summary page: the impact speed from each method with its
+    /// range (Han-Brach, its Monte Carlo, Type I, the skid) and how Type II compares with
+    /// Type I, in the same words and digits as the body.
+    void summary(ReportLayout& l) const;
+    /// Every warning and error of the analysis, as the `run` output lists them.
+    QStringList warningLines() const;
 
 private:
     void method(ReportLayout& l) const;
@@ -47,8 +53,10 @@ private:
     void monteCarlo(ReportLayout& l, const core::MonteCarloResult& mc, const QString& q) const;
     void tornado(ReportLayout& l, const core::TornadoResult& t, const QString& q) const;
     void warnings(ReportLayout& l) const;
-    /// Every warning and error of the analysis, as the `run` output lists them.
-    QStringList warningLines() const;
+    /// "Type II against Type I" in words, empty without both.
+    QString typeTwoAgainstTypeOne() const;
+    /// A value of `d` in the report's units; a speed with its road speed beside it.
+    QString valueOf(double si, core::Dimension d) const;
 
     /// Every diagnostic in words (ReportText::diagnostic).
     QStringList texts(const core::Diagnostics& d) const;

@@ -301,7 +301,8 @@ void ReportLayout::figure(const ReportFigure& fig, const QString& caption, doubl
     const double ch = textHeight(caption, cf, m_body.width());
     ensure(h + ch + pt(6));
     if (drawing()) {
-        const QRectF r(m_body.left() + (m_body.width() - drawW) / 2.0, m_y, drawW, h);
+        const QRectF r(m_body.left() + (m_body.width() - drawW) / 2.0 + mm(m_figureOffset), m_y,
+                       drawW, h);
         m_p->save();
         m_p->setClipRect(r);
         fig.paint(*m_p, r);
@@ -312,6 +313,54 @@ void ReportLayout::figure(const ReportFigure& fig, const QString& caption, doubl
     }
     m_y += h + pt(3);
     paragraph(caption, cf, 8, QColor(0x33, 0x33, 0x33));
+}
+
+void ReportLayout::verbatim(const QString& text)
+{
+    QFont f(QStringLiteral("DejaVu Sans Mono"));
+    f.setStyleHint(QFont::Monospace);
+    f.setPointSizeF(7.0);
+    const QFontMetricsF fm(f, m_device);
+    const double gutter = pt(10);
+    const double width = m_body.width() - gutter;
+    const double advance = fm.horizontalAdvance(QLatin1Char('M'));
+    const int columns = std::max(20, int(width / advance));
+    const double lineH = fm.lineSpacing();
+    QString expanded;
+    expanded.reserve(text.size());
+    int column = 0;
+    for (const QChar ch : text) {
+        if (ch == QLatin1Char('\t')) {
+            const int n = 8 - column % 8;
+            expanded += QString(n, QLatin1Char(' '));
+            column += n;
+        } else {
+            expanded += ch;
+            column = ch == QLatin1Char('\n') ? 0 : column + 1;
+        }
+    }
+    // A final newline ends the last line; it starts no empty one.
+    if (expanded.endsWith(QLatin1Char('\n')))
+        expanded.chop(1);
+    const QStringList lines = expanded.split(QLatin1Char('\n'));
+    for (const QString& line : lines) {
+        for (qsizetype at = 0; at == 0 || at < line.size(); at += columns) {
+            ensure(lineH);
+            if (drawing()) {
+                m_p->setFont(f);
+                if (at > 0) {
+                    m_p->setPen(QColor(0x88, 0x88, 0x88));
+                    m_p->drawText(QRectF(m_body.left(), m_y, gutter - pt(2), lineH),
+                                  Qt::AlignRight | Qt::AlignTop, QStringLiteral("\u21aa"));
+                }
+                m_p->setPen(Qt::black);
+                m_p->drawText(QPointF(m_body.left() + gutter, m_y + fm.ascent()),
+                              line.mid(at, columns));
+            }
+            m_y += lineH;
+        }
+    }
+    space(6);
 }
 
 void ReportLayout::footer()

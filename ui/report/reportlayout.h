@@ -88,6 +88,16 @@ public:
     /// and the headings waiting for them fit (blocks higher than a page just flow).
     void keepTogether(double height);
 
+    /// A block of text in a monospaced font, line by line as given (tabs at 8 columns):
+    /// a line too long for the body breaks at the body's width and its continuations are
+    /// marked in the left gutter, so that the text itself stays as it was; the block flows
+    /// over as many pages as it needs.
+    void verbatim(const QString& text);
+
+    /// Test only: every figure drawn `mm` millimetres right of its place (the golden-page
+    /// test's deliberately moved figure). 0 in every real report.
+    void setFigureOffset(double mm) { m_figureOffset = mm; }
+
     /// Ends the last page (its waiting headings and its footer).
     void finish();
 
@@ -128,6 +138,7 @@ private:
     double m_y = 0.0;
     int m_pageNumber = 1;
     int m_figures = 0;
+    double m_figureOffset = 0.0; ///< mm
     std::vector<Pending> m_pending;
 };
 

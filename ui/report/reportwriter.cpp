@@ -1,5 +1,6 @@
 #include "report/reportwriter.h"
 
+#include "report/appendix.h"
 #include "report/edrsection.h"
 #include "report/pedestriansection.h"
 #include "report/reportlayout.h"
@@ -11,6 +12,7 @@
 #include <QPainter>
 #include <QPdfWriter>
 #include <QSaveFile>
+#include <QXmlStreamWriter>
 
 #include <memory>
 
@@ -21,6 +23,78 @@ namespace {
 QString qs(const std::string& s)
 {
     return QString::fromStdString(s);
+}
+
+/// The PDF's XMP metadata: title, the investigator as author, the case file's hash and the
+/// PDF/A-1b identification. The dates and the tools repeat what Qt writes into the document
+/// information dictionary (PDF/A wants the two to agree): `now` to the second, Qt's
+/// "Qt x.y.z" producer.
+QByteArray xmpMetadata(const core::Case& c, const QString& fileName, const QString& hash,
+                       const QDateTime& now)
+{
+    QByteArray xmp;
+    QXmlStreamWriter w(&xmp);
+    w.setAutoFormatting(true);
+    w.writeProcessingInstruction(
+        QStringLiteral("xpacket"),
+        QStringLiteral("begin=\"\ufeff\" id=\"W5M0MpCehiHzreSzNTczkc9d\""));
+    const QString rdf = QStringLiteral("http://www.w3.org/1999/02/22-rdf-syntax-ns#");
+    w.writeNamespace(QStringLiteral("adobe:ns:meta/"), QStringLiteral("x"));
+    w.writeStartElement(QStringLiteral("adobe:ns:meta/"), QStringLiteral("xmpmeta"));
+    w.writeNamespace(rdf, QStringLiteral("rdf"));
+    w.writeStartElement(rdf, QStringLiteral("RDF"));
+    auto description = [&](const QString& ns, const QString& prefix) {
+        w.writeStartElement(rdf, QStringLiteral("Description"));
+        w.writeAttribute(rdf, QStringLiteral("about"), QString());
+        w.writeNamespace(ns, prefix);
+    };
+    auto alt = [&](const QString& ns, const QString& name, const QString& text) {
+        w.writeStartElement(ns, name);
+        w.writeStartElement(rdf, QStringLiteral("Alt"));
+        w.writeStartElement(rdf, QStringLiteral("li"));
+        w.writeAttribute(QStringLiteral("xml:lang"), QStringLiteral("x-default"));
+        w.writeCharacters(text);
+        w.writeEndElement();
+        w.writeEndElement();
+        w.writeEndElement();
+    };
+    const QString dc = QStringLiteral("http://purl.org/dc/elements/1.1/");
+    description(dc, QStringLiteral("dc"));
+    alt(dc, QStringLiteral("title"), qs(c.title));
+    if (!c.investigator.empty()) {
+        w.writeStartElement(dc, QStringLiteral("creator"));
+        w.writeStartElement(rdf, QStringLiteral("Seq"));
+        w.writeTextElement(rdf, QStringLiteral("li"), qs(c.investigator));
+        w.writeEndElement();
+        w.writeEndElement();
+    }
+    alt(dc, QStringLiteral("description"),
+        ReportWriter::tr("Reconstruction report of %1, case file SHA-256 %2").arg(fileName, hash));
+    w.writeEndElement();
+    const QString pdf = QStringLiteral("http://ns.adobe.com/pdf/1.3/");
+    description(pdf, QStringLiteral("pdf"));
+    w.writeTextElement(pdf, QStringLiteral("Producer"), QStringLiteral("Qt " QT_VERSION_STR));
+    w.writeTextElement(pdf, QStringLiteral("Keywords"), QStringLiteral("sha256:") + hash);
+    w.writeEndElement();
+    const QString xmpNs = QStringLiteral("http://ns.adobe.com/xap/1.0/");
+    const QString date = now.toString(Qt::ISODate);
+    description(xmpNs, QStringLiteral("xmp"));
+    w.writeTextElement(xmpNs, QStringLiteral("CreatorTool"),
+                       QStringLiteral("Trajecta " TRAJECTA_VERSION));
+    w.writeTextElement(xmpNs, QStringLiteral("CreateDate"), date);
+    w.writeTextElement(xmpNs, QStringLiteral("ModifyDate"), date);
+    w.writeTextElement(xmpNs, QStringLiteral("MetadataDate"), date);
+    w.writeEndElement();
+    const QString pdfaid = QStringLiteral("http://www.aiim.org/pdfa/ns/id/");
+    description(pdfaid, QStringLiteral("pdfaid"));
+    w.writeTextElement(pdfaid, QStringLiteral("part"), QStringLiteral("1"));
+    w.writeTextElement(pdfaid, QStringLiteral("conformance"), QStringLiteral("B"));
+    w.writeEndElement();
+    w.writeEndElement(); // RDF
+    w.writeEndElement(); // xmpmeta
+    w.writeProcessingInstruction(QStringLiteral("xpacket"), QStringLiteral("end=\"w\""));
+    w.writeEndDocument();
+    return xmp;
 }
 
 } // namespace
@@ -50,8 +124,10 @@ struct ReportWriter::Impl {
     core::UnitSystem units = core::UnitSystem::Imperial;
     std::unique_ptr<PedestrianSection> pedestrian;
     std::unique_ptr<EdrSection> edr;
+    std::unique_ptr<ReportAppendix> appendix;
 
     void titleBlock(ReportLayout& l) const;
+    void summary(ReportLayout& l) const;
     void layout(ReportLayout& l) const;
 };
 
@@ -67,19 +143,52 @@ void ReportWriter::Impl::titleBlock(ReportLayout& l) const
     meta << tr("Units: %1 (every value converted from the file through one unit module)")
                 .arg(qs(core::unitSystemName(units)));
     l.paragraph(meta.join('\n'), ReportLayout::font(9.5), 6);
-    if (!c.notes.empty()) {
-        l.subheading(tr("Notes"));
-        l.paragraph(qs(c.notes));
-    }
+}
+
+void ReportWriter::Impl::summary(ReportLayout& l) const
+{
+    // What a reader in court asks first, on page 1: the numbers are the body's, written by
+    // the same sections from the same analysis.
+    l.heading(tr("Summary of conclusions"));
+    if (pedestrian)
+        pedestrian->summary(l);
+    if (edr)
+        edr->summary(l);
+    if (!pedestrian && !edr)
+        l.paragraph(tr("The case holds no analysis."));
+    l.subheading(tr("What limits these conclusions"));
+    QStringList warnings;
+    if (pedestrian)
+        warnings << pedestrian->warningLines();
+    if (edr)
+        warnings << edr->warningLines();
+    if (warnings.isEmpty())
+        l.paragraph(tr("No warning: the inputs are inside the published validation ranges and "
+                       "no evidence breaks an assumption of the methods."));
+    else
+        l.list(warnings, false, ReportLayout::warningColour());
+    l.paragraph(tr("The body gives the method, the inputs and every stage behind these numbers; "
+                   "the appendix holds the case file as read, its SHA-256 %1 and the commands "
+                   "that reproduce them.")
+                    .arg(appendix->caseHash()),
+                ReportLayout::font(8.5, false, true), 4, QColor(0x33, 0x33, 0x33));
 }
 
 void ReportWriter::Impl::layout(ReportLayout& l) const
 {
+    l.setFigureOffset(options.testFigureOffsetMm);
     titleBlock(l);
+    summary(l);
+    // The notes after the conclusions, so that long notes never push them off page 1.
+    if (!c.notes.empty()) {
+        l.heading(tr("Notes"));
+        l.paragraph(qs(c.notes));
+    }
     if (pedestrian)
         pedestrian->write(l);
     if (edr)
         edr->write(l);
+    appendix->write(l);
 }
 
 namespace {
@@ -130,6 +239,12 @@ void ReportWriter::prepare()
     if (d.c.edr)
         d.edr = std::make_unique<EdrSection>(*d.c.edr, d.analysis.edr ? &*d.analysis.edr : nullptr,
                                              d.units);
+    d.appendix = std::make_unique<ReportAppendix>(d.c, d.analysis, o, d.units);
+}
+
+QString ReportWriter::caseHash() const
+{
+    return m_impl->appendix->caseHash();
 }
 
 ReportWriter::~ReportWriter()
@@ -180,6 +295,13 @@ bool ReportWriter::writePdf(const QString& path, QString* error)
         pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
         pdf.setTitle(qs(m_impl->c.title));
         pdf.setCreator(QStringLiteral("Trajecta " TRAJECTA_VERSION));
+        // Archival PDF for court filing (CM/ECF): PDF/A-1b. Qt embeds every font (as
+        // subsets) and writes the sRGB output intent.
+        pdf.setPdfVersion(QPagedPaintDevice::PdfVersion_A1b);
+        QDateTime now = QDateTime::currentDateTime();
+        now.setTime(QTime(now.time().hour(), now.time().minute(), now.time().second()));
+        pdf.setDocumentXmpMetadata(
+            xmpMetadata(m_impl->c, m_impl->options.caseFileName, caseHash(), now));
         pages = render(&pdf);
     }
     if (pages == 0) {

@@ -29,10 +29,17 @@ struct ReportOptions {
     core::RunOptions run;
     /// Paper size; defaultReportPageSize() when unset.
     std::optional<QPageSize::PageSizeId> pageSize;
-    /// File name shown in the footer ("" for an untitled case: the title is used).
+    /// File name shown in the footer and the appendix's commands ("" for an untitled case:
+    /// the title is used).
     QString caseFileName;
+    /// The case file whose bytes the appendix shows and hashes; when empty,
+    /// `caseFileName` in the case's folder (Case::baseDir).
+    QString casePath;
     /// The date of the run printed in the footer; the current time when invalid.
     QDateTime runTime;
+    /// Test only: every figure drawn this many millimetres right of its place (the
+    /// golden-page test's deliberately moved figure). 0 in every real report.
+    double testFigureOffsetMm = 0.0;
 };
 
 /// Letter for the locales that use it (US, Canada, Mexico, ...), A4 elsewhere.
@@ -58,9 +65,14 @@ public:
     /// other; returns the number of pages, 0 when the painter could not start.
     int render(QPagedPaintDevice* device);
 
-    /// Writes the report as a 300 dpi vector PDF. The file is written under a temporary
-    /// name and renamed, so that a failure leaves nothing behind. `error` gets the reason.
+    /// Writes the report as a 300 dpi vector PDF/A-1b (every font embedded, XMP metadata
+    /// with the title, the investigator as author and the case file's SHA-256). The file is
+    /// written under a temporary name and renamed, so that a failure leaves nothing behind.
+    /// `error` gets the reason.
     bool writePdf(const QString& path, QString* error);
+
+    /// SHA-256 (hex) of the case text the appendix shows (the case file's bytes).
+    QString caseHash() const;
 
 private:
     void prepare();
