@@ -31,6 +31,9 @@ ChartFigure::ChartFigure(core::UnitSystem units, const FigureStyle& style, const
     legend->setAlignment(Qt::AlignLeft);
     legend->detachFromChart();
     legend->setBackgroundVisible(true);
+    // Each entry drawn with its series' own pen (a dashed bound as a dashed line, a point as
+    // its marker), not a filled square: the Wood and Searle bounds must be told apart.
+    legend->setMarkerShape(QLegend::MarkerShapeFromSeries);
     QObject::connect(m_chart, &QChart::plotAreaChanged, m_chart, [this] { placeLegend(); });
 }
 

@@ -377,13 +377,32 @@ void SceneFigure::drawMarks(QPainter* p, const QTransform& t) const
     const QFont font = st.font(st.smallPt, unitsPerPoint());
     const QFontMetricsF fm(font);
     p->setFont(font);
+    // Labels never sit on one another: each goes where it belongs or, when that is taken,
+    // half a line, a line and more above or below (the marks crowd at very low and high
+    // speeds); the dots of the marks keep their room too.
+    std::vector<QRectF> taken;
+    for (const Mark& m : m_marks)
+        taken.push_back(QRectF(t.map(m.world) - QPointF(pt(4.5), pt(4.5)), QSizeF(pt(9), pt(9))));
+    const auto place = [&](QRectF box) {
+        static constexpr double kShifts[] = {0.0, -0.55, 0.55, -1.1, 1.1, -1.65, 1.65, -2.2, 2.2};
+        for (double shift : kShifts) {
+            const QRectF moved = box.translated(0.0, shift * fm.height());
+            if (std::none_of(taken.begin(), taken.end(),
+                             [&](const QRectF& r) { return r.intersects(moved); })) {
+                box = moved;
+                break;
+            }
+        }
+        taken.push_back(box);
+        return box;
+    };
     for (const Label& l : m_labels) {
         const QPointF at = t.map(l.world);
         p->setPen(l.colour.isValid() ? st.ink(l.colour) : st.foreground());
         const QRectF box = fm.boundingRect(l.text);
         const QPointF topLeft =
             l.centredAbove ? at - QPointF(box.width() / 2, fm.height() + pt(0.75)) : at;
-        p->drawText(QRectF(topLeft, QSizeF(box.width() + pt(2), fm.height())),
+        p->drawText(place(QRectF(topLeft, QSizeF(box.width() + pt(2), fm.height()))),
                     Qt::AlignLeft | Qt::AlignTop, l.text);
     }
     for (const Mark& m : m_marks) {
@@ -403,8 +422,9 @@ void SceneFigure::drawMarks(QPainter* p, const QTransform& t) const
             continue;
         p->setPen(st.isDark() ? c : c.darker(130));
         const QPointF topLeft = at + QPointF(pt(m.offsetPt.x()), pt(m.offsetPt.y()));
-        p->drawText(QRectF(topLeft, QSizeF(fm.horizontalAdvance(m.text) + pt(2), fm.height())),
-                    Qt::AlignLeft | Qt::AlignTop, m.text);
+        p->drawText(
+            place(QRectF(topLeft, QSizeF(fm.horizontalAdvance(m.text) + pt(2), fm.height()))),
+            Qt::AlignLeft | Qt::AlignTop, m.text);
     }
 }
 

@@ -63,7 +63,7 @@ ThrowPlotFigure::ThrowPlotFigure(const FigureStyle& style)
     m_band = new QAreaSeries(m_bandHi, m_bandLo);
     m_bandLo->setParent(m_band);
     m_bandHi->setParent(m_band);
-    m_band->setName(tr("Han-Brach 5\u201395 % band"));
+    m_band->setName(tr("Han-Brach 5\u2013" "95 % band"));
     addSeries(m_band, QColor(0x29, 0x80, 0xb9, 50), Stroke::Area);
     for (const TypeOneLine& t : kTypeOne) {
         auto* s = new QLineSeries;
@@ -146,6 +146,20 @@ void ThrowPlotFigure::setData(const PedestrianFigureData& data, core::UnitSystem
     if (!data.valid) {
         clearSeries();
         setMessage(tr("The model cannot be evaluated: %1").arg(QString::fromStdString(data.error)));
+        // The Wood and Searle curves need only f_p and g: they stay while the Han-Brach
+        // inputs are out of order (a speed of 0, a negative mass).
+        const core::PedestrianInputs& in = data.inputs;
+        if (std::isfinite(in.fp) && in.fp > 0.0 && std::isfinite(in.g) && in.g > 0.0) {
+            const double vHi =
+                std::isfinite(in.vc0) && in.vc0 > 1.0 ? std::max(2.0 * in.vc0, 5.0) : 30.0;
+            setStableRange(m_x, 0.0, toDisplay(vHi, V, units));
+            fillTypeOne(in, 0.5, vHi);
+            double yMax = 1.0;
+            for (QLineSeries* series : m_typeOne)
+                for (const QPointF& pt : series->points())
+                    yMax = std::max(yMax, pt.y());
+            setStableRange(m_y, 0.0, yMax * 1.1);
+        }
         updateLegend();
         return;
     }

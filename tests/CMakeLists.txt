@@ -43,6 +43,8 @@ target_compile_definitions(test_clipedestrianevidence PRIVATE
   TRAJECTA_CLI_PATH="$<TARGET_FILE:trajecta-cli>")
 add_dependencies(test_clipedestrianevidence trajecta-cli)
 trajecta_add_test(test_edrcorrection SOURCES edr/test_edrcorrection.cpp LIBS Trajecta::Core)
+# Pulse tables as users have them: separators, decimal comma, BOM, headers, column mapping.
+trajecta_add_test(test_pulseimport SOURCES edr/test_pulseimport.cpp LIBS Trajecta::Core)
 trajecta_add_test(test_edrcase SOURCES casefile/test_edrcase.cpp LIBS Trajecta::Core)
 # Hostile case files: input limits, linear-time parsing, pulse paths; partly through the CLI.
 trajecta_add_test(test_hostile SOURCES casefile/test_hostile.cpp LIBS Trajecta::Core)
@@ -54,17 +56,34 @@ if(TRAJECTA_BUILD_GUI)
   # The desktop application, offscreen.
   trajecta_add_test(test_casedocument SOURCES ui/test_casedocument.cpp LIBS Trajecta::Ui)
   trajecta_add_test(test_mainwindow SOURCES ui/test_mainwindow.cpp LIBS Trajecta::Ui)
+  # Fit and finish: window size, typed units, stale state, legibility, files, export.
+  trajecta_add_test(test_finish SOURCES ui/test_finish.cpp LIBS Trajecta::Ui)
+  # The EDR workspace: diagram drags, live maps, Monte Carlo, pulse import.
+  trajecta_add_test(test_edrworkspace SOURCES ui/test_edrworkspace.cpp LIBS Trajecta::Ui)
   # The figure layer (render/) offscreen, and the interactive views over its figures.
   trajecta_add_test(test_figures SOURCES render/test_figures.cpp LIBS Trajecta::Render)
   trajecta_add_test(test_figureviews SOURCES render/test_figureviews.cpp LIBS Trajecta::Ui)
   # Reports: the PDF read back with poppler-utils; the CLI run as users run it.
   trajecta_add_test(test_report SOURCES ui/test_report.cpp LIBS Trajecta::Ui Qt6::PrintSupport)
   target_compile_definitions(test_report PRIVATE TRAJECTA_CLI_PATH="$<TARGET_FILE:trajecta-cli>")
-  add_dependencies(test_report trajecta-cli)
+  add_dependencies(test_report trajecta-cli trajecta-report)
   # One case, one answer: the document, `trajecta-cli run` and the report agree.
   trajecta_add_test(test_sameanswer SOURCES ui/test_sameanswer.cpp LIBS Trajecta::Ui)
   target_compile_definitions(test_sameanswer PRIVATE TRAJECTA_CLI_PATH="$<TARGET_FILE:trajecta-cli>")
-  add_dependencies(test_sameanswer trajecta-cli)
+  add_dependencies(test_sameanswer trajecta-cli trajecta-report)
+  # No lost work: atomic saves, backup, changed-on-disk prompt, autosave and recovery; the kill
+  # tests SIGKILL a helper process that runs the real main window (ui/autosavehelper.cpp).
+  add_executable(autosavehelper ui/autosavehelper.cpp)
+  target_link_libraries(autosavehelper PRIVATE Trajecta::Ui)
+  trajecta_add_test(test_autosave SOURCES ui/test_autosave.cpp LIBS Trajecta::Ui)
+  target_compile_definitions(test_autosave PRIVATE
+    TRAJECTA_AUTOSAVE_HELPER="$<TARGET_FILE:autosavehelper>")
+  add_dependencies(test_autosave autosavehelper)
+  # Edit > Settings and Help > About.
+  trajecta_add_test(test_settingsdialog SOURCES ui/test_settingsdialog.cpp LIBS Trajecta::Ui)
+  # German and Spanish: the catalogues load, are finished and complete, and keep mnemonics
+  # and placeholders.
+  trajecta_add_test(test_translations SOURCES ui/test_translations.cpp LIBS Trajecta::Ui)
 endif()
 trajecta_add_test(test_edrcli SOURCES output/test_edrcli.cpp LIBS Trajecta::Core)
 target_compile_definitions(test_edrcli PRIVATE TRAJECTA_CLI_PATH="$<TARGET_FILE:trajecta-cli>")
@@ -80,5 +99,15 @@ add_dependencies(test_caseanalysis trajecta-cli)
 trajecta_add_test(test_golden SOURCES output/test_golden.cpp LIBS Trajecta::Core nlohmann_json::nlohmann_json)
 target_compile_definitions(test_golden PRIVATE TRAJECTA_CLI_PATH="$<TARGET_FILE:trajecta-cli>")
 add_dependencies(test_golden trajecta-cli)
+# Training exercises: the gallery grades its own answers, show and strip hide the secrets.
+trajecta_add_test(test_exercise SOURCES exercise/test_exercise.cpp
+  LIBS Trajecta::Core nlohmann_json::nlohmann_json)
+target_compile_definitions(test_exercise PRIVATE TRAJECTA_CLI_PATH="$<TARGET_FILE:trajecta-cli>")
+add_dependencies(test_exercise trajecta-cli)
+if(TRAJECTA_BUILD_GUI)
+  # Student mode: Help > Training Gallery, the task panel, no hidden value in any widget.
+  trajecta_add_test(test_training SOURCES exercise/test_training.cpp exercise/secretsearch.h
+    LIBS Trajecta::Ui nlohmann_json::nlohmann_json)
+endif()
 # The Debian packages (cpack, lintian, the unpacked programs); label `package`.
 add_subdirectory(packaging)

@@ -1,38 +1,84 @@
 #include "mainwindow.h"
 
+#include "about/aboutdialog.h"
+#include "document/autosave.h"
 #include "document/casedocument.h"
 #include "document/settings.h"
+#include "edr/edrworkspace.h"
 #include "panels/fitpanel.h"
 #include "panels/parameterpanel.h"
 #include "panels/plotspanel.h"
 #include "panels/resultspanel.h"
 #include "panels/solvepanel.h"
 #include "report/reportwriter.h"
+#include "settings/settingsdialog.h"
+#include "training/traininggallery.h"
 #include "views/sceneview.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
+#include <QLineEdit>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPlainTextEdit>
 #include <QPrintDialog>
+#include <QPrintPreviewDialog>
 #include <QPrinter>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QStyle>
+#include <QTabWidget>
+#include <QTextBrowser>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
+#include <QVBoxLayout>
 
+#include <algorithm>
 #include <memory>
 
 namespace trajecta::ui {
+
+namespace {
+
+/// Asks before a save overwrites a case file that someone else changed since it was opened
+/// or last saved (a box named "ChangedOnDiskBox").
+bool confirmOverwriteChanged(QWidget* parent, const QString& path)
+{
+    QMessageBox box(QMessageBox::Warning, MainWindow::tr("File changed on disk"),
+                    MainWindow::tr("%1 was changed on disk since it was opened or last saved.")
+                        .arg(QDir::toNativeSeparators(path)),
+                    QMessageBox::Cancel, parent);
+    box.setObjectName(QStringLiteral("ChangedOnDiskBox"));
+    box.setInformativeText(MainWindow::tr("Overwrite those changes with this case? The file on "
+                                          "disk is kept as %1.")
+                               .arg(QFileInfo(backupPath(path)).fileName()));
+    QPushButton* overwrite =
+        box.addButton(MainWindow::tr("&Overwrite"), QMessageBox::DestructiveRole);
+    overwrite->setObjectName(QStringLiteral("overwrite"));
+    box.button(QMessageBox::Cancel)->setObjectName(QStringLiteral("cancel"));
+    box.setDefaultButton(QMessageBox::Cancel);
+    box.exec();
+    return box.clickedButton() == overwrite;
+}
+
+} // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new CaseDocument(this))
 {
@@ -47,13 +93,32 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new CaseDoc
     centre->setStretchFactor(0, 4);
     centre->setStretchFactor(1, 5);
     centre->setSizes({290, 610});
-    setCentralWidget(centre);
+    // Two workspaces in tabs: the pedestrian one (the centre here, its docks this window's)
+    // and the EDR one (a window of its own with its docks).
+    m_workspaces = new QTabWidget(this);
+    m_workspaces->setObjectName(QStringLiteral("Workspaces"));
+    m_workspaces->setDocumentMode(true);
+    m_workspaces->addTab(centre, tr("Pedestrian"));
+    m_edr = new EdrWorkspace(m_doc, m_workspaces);
+    m_workspaces->addTab(m_edr, tr("EDR"));
+    setCentralWidget(m_workspaces);
+    connect(m_workspaces, &QTabWidget::currentChanged, this, &MainWindow::workspaceChanged);
+    connect(m_doc, &CaseDocument::caseReset, this, &MainWindow::updateWorkspaces);
+    updateWorkspaces();
 
     createDocks();
     createActions();
 
     connect(m_doc, &CaseDocument::modifiedChanged, this, &QWidget::setWindowModified);
     connect(m_doc, &CaseDocument::filePathChanged, this, &MainWindow::updateTitle);
+    connect(m_doc, &CaseDocument::detailsChanged, this, &MainWindow::updateTitle);
+    // The scene's cursor readout in the status bar: a message there never sizes the window.
+    connect(m_scene, &SceneView::readout, this, [this](const QString& text) {
+        if (text.isEmpty())
+            statusBar()->clearMessage();
+        else
+            statusBar()->showMessage(text);
+    });
     connect(m_doc, &CaseDocument::caseReset, this, &MainWindow::updateTitle);
     connect(m_doc, &CaseDocument::unitSystemChanged, this, [this] {
         m_imperial->setChecked(m_doc->unitSystem() == core::UnitSystem::Imperial);
@@ -66,14 +131,33 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new CaseDoc
     updateTitle();
     updateRecentMenu();
 
-    resize(1600, 1000);
+    // The layout a first start has, for View > Reset Layout; the size from the screen the
+    // window opens on, so that it fits a 1366 x 768 laptop as well as a large monitor.
+    m_defaultState = saveState();
+    m_defaultCentreSizes = centre->sizes();
+    const QSize available = screen()->availableGeometry().size();
+    resize(defaultSize(available));
     const QByteArray geometry = settings::windowGeometry.get();
     if (!geometry.isEmpty())
         restoreGeometry(geometry);
+    // A size saved on a larger screen (or grown by an earlier version) is cut to this one.
+    if (width() > available.width() || height() > available.height())
+        resize(defaultSize(available));
     const QByteArray state = settings::windowState.get();
     if (!state.isEmpty())
         restoreState(state);
     statusBar()->showMessage(tr("Ready"), 2000);
+
+    // Unsaved work is kept every few seconds, so that a crash loses nothing; a new case
+    // starts in the user's unit system.
+    m_autosave = new Autosave(m_doc, this);
+    connect(m_autosave, &Autosave::autosaveFailed, this,
+            [this](const QString& error) { statusBar()->showMessage(error, 10000); });
+    try {
+        m_doc->setUnitSystem(core::parseUnitSystem(settings::unitSystem.get().toStdString()));
+    } catch (const std::exception&) {
+        // An unknown name in the settings file: the built-in default stays.
+    }
 }
 
 MainWindow::~MainWindow() = default;
@@ -90,10 +174,15 @@ void MainWindow::createDocks()
     };
     m_parameters = new ParameterPanel(m_doc);
     auto* scroll = new QScrollArea;
+    scroll->setObjectName(QStringLiteral("ParametersScroll"));
     scroll->setWidget(m_parameters);
     scroll->setWidgetResizable(true);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumWidth(420);
+    // As wide as the panel needs with its vertical scroll bar, so that nothing is clipped
+    // and tabbing never scrolls a group sideways.
+    scroll->setMinimumWidth(m_parameters->minimumSizeHint().width() +
+                            scroll->style()->pixelMetric(QStyle::PM_ScrollBarExtent) +
+                            2 * scroll->frameWidth() + 2);
     scroll->setAccessibleName(tr("Parameters"));
     dock(tr("Parameters"), QStringLiteral("ParametersDock"), scroll, Qt::LeftDockWidgetArea);
 
@@ -124,18 +213,34 @@ void MainWindow::createActions()
         connect(a, &QAction::triggered, this, slot);
         return a;
     };
-    QAction* newAct = action(tr("&New"), QKeySequence::New, [this] { newCase(); });
+    QAction* newAct = action(tr("&New Pedestrian Case"), QKeySequence::New, [this] { newCase(); });
+    QAction* newEdrAct = action(tr("New E&DR Case"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N),
+                                [this] { newEdrCase(); });
+    auto* newMenu = new QMenu(tr("New"), this);
+    newMenu->addAction(newAct);
+    newMenu->addAction(newEdrAct);
     QAction* openAct = action(tr("&Open\u2026"), QKeySequence::Open, [this] { open(); });
     QAction* saveAct = action(tr("&Save"), QKeySequence::Save, [this] { save(); });
-    QAction* saveAsAct = action(tr("Save &As\u2026"), QKeySequence::SaveAs, [this] { saveAs(); });
+    QAction* saveAsAct = action(tr("Save &As\u2026"), QKeySequence(), [this] { saveAs(); });
+    {
+        // Ctrl+Shift+S everywhere (the platform's key, where it has one, too).
+        QList<QKeySequence> keys{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)};
+        for (const QKeySequence& k : QKeySequence::keyBindings(QKeySequence::SaveAs))
+            if (!keys.contains(k))
+                keys << k;
+        saveAsAct->setShortcuts(keys);
+    }
     m_revert = action(tr("Re&vert"), QKeySequence(), [this] { revert(); });
     QAction* quitAct = action(tr("&Quit"), QKeySequence::Quit, [this] { close(); });
     QAction* exportAct =
         action(tr("&Export Report as PDF\u2026"), QKeySequence(), [this] { exportReport(); });
     QAction* printAct = action(tr("&Print\u2026"), QKeySequence::Print, [this] { printReport(); });
+    QAction* previewAct =
+        action(tr("Print Previe&w\u2026"), QKeySequence(), [this] { printPreview(); });
     file->addAction(newAct);
+    file->addAction(newEdrAct);
     file->addAction(openAct);
-    QMenu* examples = file->addMenu(tr("Open &Example"));
+    QMenu* examples = file->addMenu(tr("Open E&xample"));
     for (const QString& name : exampleNames())
         examples->addAction(name, this, [this, name] {
             if (maybeSave())
@@ -148,6 +253,7 @@ void MainWindow::createActions()
     file->addAction(m_revert);
     file->addSeparator();
     file->addAction(exportAct);
+    file->addAction(previewAct);
     file->addAction(printAct);
     file->addSeparator();
     file->addAction(quitAct);
@@ -159,6 +265,12 @@ void MainWindow::createActions()
     redo->setShortcut(QKeySequence::Redo);
     edit->addAction(undo);
     edit->addAction(redo);
+    edit->addSeparator();
+    edit->addAction(action(tr("Case &Details\u2026"), QKeySequence(Qt::CTRL | Qt::Key_D),
+                           [this] { editCaseDetails(); }));
+    edit->addSeparator();
+    edit->addAction(
+        action(tr("&Settings\u2026"), QKeySequence::Preferences, [this] { showSettings(); }));
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     auto* units = new QActionGroup(this);
@@ -177,7 +289,7 @@ void MainWindow::createActions()
     connect(m_metric, &QAction::triggered, this,
             [this] { m_doc->setUnitSystem(core::UnitSystem::Metric); });
     m_viewMenu->addSeparator();
-    QAction* zoomIn = action(tr("Zoom &In"), QKeySequence::ZoomIn, [this] { m_scene->zoomIn(); });
+    QAction* zoomIn = action(tr("&Zoom In"), QKeySequence::ZoomIn, [this] { m_scene->zoomIn(); });
     QAction* zoomOut =
         action(tr("Zoom &Out"), QKeySequence::ZoomOut, [this] { m_scene->zoomOut(); });
     QAction* fitView = action(tr("&Fit Scene to View"), QKeySequence(Qt::CTRL | Qt::Key_0),
@@ -188,11 +300,19 @@ void MainWindow::createActions()
     m_viewMenu->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>())
         m_viewMenu->addAction(d->toggleViewAction());
+    m_viewMenu->addSeparator();
+    m_viewMenu->addAction(action(tr("&Reset Layout"), QKeySequence(), [this] { resetLayout(); }));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(action(tr("&Manual"), QKeySequence::HelpContents, [this] { showManual(); }));
+    help->addAction(tr("&Training Gallery..."), this, [this] { openTrainingGallery(this, m_doc); });
     help->addAction(tr("&About Trajecta"), this, &MainWindow::about);
 
-    tb->addAction(newAct);
+    // The toolbar's New offers both kinds of case; a click starts a pedestrian one.
+    auto* tbNew = new QAction(tr("New"), this);
+    tbNew->setMenu(newMenu);
+    connect(tbNew, &QAction::triggered, this, [this] { newCase(); });
+    tb->addAction(tbNew);
     tb->addAction(openAct);
     tb->addAction(saveAct);
     tb->addSeparator();
@@ -207,11 +327,13 @@ void MainWindow::createActions()
 
 bool MainWindow::raisePanel(const QString& name)
 {
+    if (m_workspaces->currentIndex() == 1 && m_edr->raisePanel(name))
+        return true;
     const QString objectName =
         name.left(1).toUpper() + name.mid(1).toLower() + QStringLiteral("Dock");
     auto* dock = findChild<QDockWidget*>(objectName);
     if (!dock)
-        return false;
+        return m_edr->raisePanel(name); // the EDR workspace's docks
     dock->show();
     dock->raise();
     return true;
@@ -265,7 +387,7 @@ void MainWindow::addRecentFile(const QString& path)
     QStringList files = settings::recentFiles.get();
     files.removeAll(path);
     files.prepend(path);
-    while (files.size() > settings::kMaxRecentFiles)
+    while (files.size() > std::max(settings::recentFilesLength.get(), 1))
         files.removeLast();
     settings::recentFiles.set(files);
     updateRecentMenu();
@@ -274,7 +396,8 @@ void MainWindow::addRecentFile(const QString& path)
 void MainWindow::updateRecentMenu()
 {
     m_recentMenu->clear();
-    const QStringList files = settings::recentFiles.get();
+    const QStringList files =
+        settings::recentFiles.get().mid(0, std::max(settings::recentFilesLength.get(), 0));
     int i = 1;
     for (const QString& f : files) {
         const QString text = QStringLiteral("&%1 %2").arg(i++).arg(QFileInfo(f).fileName());
@@ -304,6 +427,8 @@ bool MainWindow::save()
 {
     if (m_doc->filePath().isEmpty())
         return saveAs();
+    if (m_doc->changedOnDisk() && !confirmOverwriteChanged(this, m_doc->filePath()))
+        return false;
     QString error;
     if (!m_doc->save(m_doc->filePath(), &error)) {
         QMessageBox::warning(this, tr("Save case"), error);
@@ -317,7 +442,7 @@ bool MainWindow::saveAs()
 {
     QString suggested = m_doc->filePath();
     if (suggested.isEmpty())
-        suggested = QDir(settings::lastDirectory.get()).filePath(m_doc->displayName());
+        suggested = QDir(settings::lastDirectory.get()).filePath(suggestedFileName());
     if (!suggested.endsWith(QLatin1String(".json")))
         suggested += QStringLiteral(".trajecta.json");
     QString path = QFileDialog::getSaveFileName(
@@ -326,6 +451,9 @@ bool MainWindow::saveAs()
         return false;
     if (!path.endsWith(QLatin1String(".json")))
         path += QStringLiteral(".trajecta.json");
+    if (QFileInfo(path).absoluteFilePath() == m_doc->filePath() && m_doc->changedOnDisk() &&
+        !confirmOverwriteChanged(this, path))
+        return false;
     QString error;
     if (!m_doc->save(path, &error)) {
         QMessageBox::warning(this, tr("Save case"), error);
@@ -366,6 +494,43 @@ void MainWindow::newCase()
 {
     if (maybeSave())
         m_doc->newCase();
+}
+
+void MainWindow::newEdrCase()
+{
+    if (maybeSave())
+        m_doc->newEdrCase();
+}
+
+void MainWindow::updateWorkspaces()
+{
+    const bool pedestrian = m_doc->hasPedestrian(), edr = m_doc->hasEdr();
+    m_workspaces->setTabEnabled(0, pedestrian);
+    m_workspaces->setTabEnabled(1, edr);
+    m_workspaces->setTabToolTip(0, pedestrian ? QString()
+                                              : tr("The case has no pedestrian analysis."));
+    m_workspaces->setTabToolTip(1, edr ? QString() : tr("The case has no EDR analysis."));
+    if (!pedestrian && edr)
+        m_workspaces->setCurrentIndex(1);
+    else if (!edr)
+        m_workspaces->setCurrentIndex(0);
+    workspaceChanged(m_workspaces->currentIndex());
+}
+
+void MainWindow::workspaceChanged(int index)
+{
+    const QList<QDockWidget*> docks = findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly);
+    if (index == 1) {
+        for (QDockWidget* d : docks)
+            if (!d->isHidden()) { // shown, or to be shown with the window
+                m_pedestrianDocks << d;
+                d->hide();
+            }
+    } else {
+        for (QDockWidget* d : std::as_const(m_pedestrianDocks))
+            d->show();
+        m_pedestrianDocks.clear();
+    }
 }
 
 ReportOptions MainWindow::reportOptions() const
@@ -437,14 +602,177 @@ void MainWindow::printReport()
         QMessageBox::warning(this, tr("Print Report"), tr("The printer could not be started."));
 }
 
+QSize MainWindow::defaultSize(const QSize& available)
+{
+    // The design size, or what the screen has room for (a margin for the window frame).
+    return {std::min(1600, available.width() - 16), std::min(1000, available.height() - 40)};
+}
+
+QString MainWindow::suggestedFileName() const
+{
+    if (!m_doc->filePath().isEmpty())
+        return QFileInfo(m_doc->filePath()).fileName();
+    // Characters Windows refuses, and '/': a title such as "S8: wrap" gives "S8 - wrap".
+    QString name = m_doc->displayName();
+    name.replace(QRegularExpression(QStringLiteral("\\s*[:/\\\\*?\"<>|]+\\s*")),
+                 QStringLiteral(" - "));
+    name = name.simplified();
+    while (name.endsWith(QLatin1Char('.')) || name.endsWith(QLatin1Char('-')))
+        name = name.chopped(1).trimmed();
+    return name.isEmpty() ? tr("case") : name;
+}
+
+void MainWindow::resetLayout()
+{
+    restoreState(m_defaultState);
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+        d->show();
+    raisePanel(QStringLiteral("results"));
+    if (auto* centre = findChild<QSplitter*>(QStringLiteral("CentreSplitter")))
+        centre->setSizes(m_defaultCentreSizes);
+    if (auto* params = findChild<QDockWidget*>(QStringLiteral("ParametersDock")))
+        resizeDocks({params}, {params->widget()->minimumWidth()}, Qt::Horizontal);
+    if (auto* results = findChild<QDockWidget*>(QStringLiteral("ResultsDock")))
+        resizeDocks({results}, {std::min(400, width() / 4)}, Qt::Horizontal);
+    if (!isMaximized() && !isFullScreen())
+        resize(defaultSize(screen()->availableGeometry().size()));
+}
+
+void MainWindow::editCaseDetails()
+{
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Case Details"));
+    auto* form = new QFormLayout;
+    const CaseDocument::Details old = m_doc->details();
+    auto* title = new QLineEdit(old.title, &dialog);
+    auto* investigator = new QLineEdit(old.investigator, &dialog);
+    auto* date = new QLineEdit(old.date, &dialog);
+    date->setPlaceholderText(tr("YYYY-MM-DD"));
+    auto* notes = new QPlainTextEdit(old.notes, &dialog);
+    notes->setTabChangesFocus(true);
+    form->addRow(tr("&Title:"), title);
+    form->addRow(tr("&Investigator:"), investigator);
+    form->addRow(tr("&Date:"), date);
+    form->addRow(tr("&Notes:"), notes);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    auto* layout = new QVBoxLayout(&dialog);
+    layout->addLayout(form);
+    layout->addWidget(buttons);
+    dialog.resize(520, 360);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    m_doc->setDetails({title->text().trimmed(), investigator->text().trimmed(),
+                       date->text().trimmed(), notes->toPlainText()});
+}
+
+void MainWindow::showManual()
+{
+    // One browser window, kept: a second Help > Manual brings it to the front.
+    auto* browser = findChild<QTextBrowser*>(QStringLiteral("ManualBrowser"));
+    if (!browser) {
+        browser = new QTextBrowser(this);
+        browser->setObjectName(QStringLiteral("ManualBrowser"));
+        browser->setWindowFlag(Qt::Window);
+        browser->setWindowTitle(tr("Trajecta Manual"));
+        browser->setOpenExternalLinks(true);
+        browser->setSearchPaths({QStringLiteral(":/manual")});
+        browser->setSource(QUrl(QStringLiteral("qrc:/manual/README.md")),
+                           QTextDocument::MarkdownResource);
+        const QSize avail = screen()->availableGeometry().size();
+        browser->resize(std::min(900, avail.width() - 40), std::min(800, avail.height() - 60));
+    }
+    browser->show();
+    browser->raise();
+    browser->activateWindow();
+}
+
+void MainWindow::printPreview()
+{
+    QPrinter printer(QPrinter::HighResolution);
+    printer.setPageSize(QPageSize(defaultReportPageSize()));
+    printer.setDocName(m_doc->displayName());
+    QPrintPreviewDialog dialog(&printer, this);
+    dialog.setWindowTitle(tr("Print Preview"));
+    // The report is laid out once and painted on each request (zoom, page setup).
+    const std::unique_ptr<ReportWriter> writer = reportWriter();
+    connect(&dialog, &QPrintPreviewDialog::paintRequested, this,
+            [&writer](QPrinter* p) { writer->render(p); });
+    const QSize avail = screen()->availableGeometry().size();
+    dialog.resize(std::min(1000, avail.width() - 40), avail.height() - 60);
+    dialog.exec();
+}
+
 void MainWindow::about()
 {
-    QMessageBox::about(
-        this, tr("About Trajecta"),
-        tr("<b>Trajecta %1</b><p>Pedestrian throw reconstruction with the Han-Brach model "
-           "(I. Han, R. M. Brach, SAE 2001-01-0898; validated by Brach, Fortenbaugh and Van "
-           "Poppel on the ARC-CSI 2017 crash tests).</p>")
-            .arg(QStringLiteral(TRAJECTA_VERSION)));
+    AboutDialog dialog(this);
+    dialog.exec();
+}
+
+void MainWindow::showSettings()
+{
+    SettingsDialog dialog(this);
+    connect(&dialog, &SettingsDialog::recentFilesCleared, this, &MainWindow::updateRecentMenu);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    const SettingsDialog::Changes& c = dialog.changes();
+    // The unit system through the View menu's switch: a view of the same values.
+    if (c.unitSystem) {
+        try {
+            m_doc->setUnitSystem(core::parseUnitSystem(settings::unitSystem.get().toStdString()));
+        } catch (const std::exception&) {
+        }
+    }
+    if (c.recentFilesLength)
+        updateRecentMenu();
+    if (c.autosaveInterval)
+        m_autosave->setIntervalSeconds(settings::autosaveIntervalSeconds.get());
+}
+
+bool MainWindow::offerRecovery()
+{
+    const QList<RecoveryFile> orphans = Autosave::orphans();
+    if (orphans.isEmpty())
+        return false;
+    // The newest first; older ones are offered at the next start.
+    const RecoveryFile& r = orphans.first();
+    QMessageBox box(QMessageBox::Warning, tr("Recover unsaved work"),
+                    tr("Trajecta did not close normally. Unsaved changes to %1 were kept "
+                       "on %2.")
+                        .arg(r.casePath.isEmpty() ? r.name : QDir::toNativeSeparators(r.casePath),
+                             QLocale().toString(r.saved, QLocale::ShortFormat)),
+                    QMessageBox::NoButton, this);
+    box.setObjectName(QStringLiteral("RecoveryBox"));
+    box.setInformativeText(tr("Recover them, or discard them for good?"));
+    QPushButton* recover = box.addButton(tr("&Recover"), QMessageBox::AcceptRole);
+    recover->setObjectName(QStringLiteral("recover"));
+    QPushButton* discard = box.addButton(tr("&Discard"), QMessageBox::DestructiveRole);
+    discard->setObjectName(QStringLiteral("discard"));
+    QPushButton* later = box.addButton(tr("&Later"), QMessageBox::RejectRole);
+    later->setObjectName(QStringLiteral("later"));
+    box.setDefaultButton(recover);
+    box.exec();
+    if (box.clickedButton() == discard) {
+        Autosave::discard(r);
+        return false;
+    }
+    if (box.clickedButton() != recover)
+        return false;
+    QString error;
+    if (!Autosave::restore(r, m_doc, &error)) {
+        QMessageBox::warning(this, tr("Recover unsaved work"), error);
+        return false;
+    }
+    // Into this session's recovery file before the old one goes, so that a second crash
+    // does not lose it either.
+    if (m_autosave->autosaveNow(&error))
+        Autosave::discard(r);
+    else
+        statusBar()->showMessage(error, 10000);
+    statusBar()->showMessage(tr("Recovered the unsaved changes to %1").arg(m_doc->displayName()),
+                             5000);
+    return true;
 }
 
 void MainWindow::closeEvent(QCloseEvent* e)

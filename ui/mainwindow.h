@@ -11,10 +11,13 @@
 class QAction;
 class QActionGroup;
 class QMenu;
+class QTabWidget;
 
 namespace trajecta::ui {
 
+class Autosave;
 class CaseDocument;
+class EdrWorkspace;
 class FitPanel;
 class ParameterPanel;
 class PlotsPanel;
@@ -37,6 +40,11 @@ public:
     ResultsPanel* resultsPanel() const { return m_results; }
     FitPanel* fitPanel() const { return m_fit; }
     SolvePanel* solvePanel() const { return m_solve; }
+    /// The workspaces: tab 0 pedestrian (the docks of this window), tab 1 EDR (its own docks).
+    QTabWidget* workspaces() const { return m_workspaces; }
+    EdrWorkspace* edrWorkspace() const { return m_edr; }
+    /// Starts a new untitled EDR case (File > New > EDR Case), asking to save first.
+    void newEdrCase();
 
     /// Opens a case file; errors are shown in a message box unless `quiet`.
     bool openFile(const QString& path, bool quiet = false);
@@ -48,6 +56,25 @@ public:
     bool exportReport(const QString& path, QString* error = nullptr);
     /// The bundled example files.
     static QStringList exampleNames();
+    /// The window's starting size on a screen whose available area is `available`: the
+    /// design size where it fits, else what the screen has room for.
+    static QSize defaultSize(const QSize& available);
+    /// The file name Save As offers: the file's, or the case title without characters a
+    /// file system refuses (':' '/' '\\' '*' '?' '"' '<' '>' '|').
+    QString suggestedFileName() const;
+    /// Docks, toolbar and splitter back to where a first start puts them (View > Reset Layout).
+    void resetLayout();
+    /// The Case Details dialog (title, investigator, date, notes): one undo step on OK.
+    void editCaseDetails();
+    /// Help > Manual: the bundled manual in a browser window.
+    void showManual();
+    /// The autosave of the open case (document/autosave.h).
+    Autosave* autosave() const { return m_autosave; }
+    /// At start: offers the work of a session that crashed or was killed (Recover, Discard
+    /// or Later, in a box named "RecoveryBox"). True when work was recovered.
+    bool offerRecovery();
+    /// Edit > Settings; applies the unit system, recent-list length and autosave interval.
+    void showSettings();
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -69,6 +96,7 @@ private:
     void about();
     void exportReport();
     void printReport();
+    void printPreview();
     ReportOptions reportOptions() const;
     /// The report of the open case in its current state and units.
     std::unique_ptr<ReportWriter> reportWriter() const;
@@ -85,6 +113,17 @@ private:
     QAction* m_revert = nullptr;
     QAction* m_imperial = nullptr;
     QAction* m_metric = nullptr;
+    Autosave* m_autosave = nullptr;
+    /// Shows the workspace of each section the case has: an EDR-only case opens in the EDR
+    /// workspace, a case with both sections shows both tabs.
+    void updateWorkspaces();
+    /// The pedestrian docks belong to the pedestrian workspace: hidden while the EDR one shows.
+    void workspaceChanged(int index);
+    QTabWidget* m_workspaces = nullptr;
+    EdrWorkspace* m_edr = nullptr;
+    QList<QDockWidget*> m_pedestrianDocks; ///< the docks that were open when the EDR tab came
+    QByteArray m_defaultState;
+    QList<int> m_defaultCentreSizes;
 };
 
 } // namespace trajecta::ui

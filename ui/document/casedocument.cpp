@@ -2,6 +2,7 @@
 
 #include "document/analysisrunner.h"
 #include "document/diagnostictext.h"
+#include "document/edreditcommand.h"
 #include "document/pedestrianeditcommand.h"
 #include "document/unitformat.h"
 
@@ -62,7 +63,7 @@ CaseDocument::CaseDocument(QObject* parent)
     : QObject(parent), m_undo(new QUndoStack(this)), m_runner(new AnalysisRunner(this))
 {
     connect(m_undo, &QUndoStack::cleanChanged, this,
-            [this](bool clean) { emit modifiedChanged(!clean); });
+            [this] { emit modifiedChanged(isModified()); });
     connect(m_runner, &AnalysisRunner::started, this, &CaseDocument::fullAnalysisStarted);
     connect(m_runner, &AnalysisRunner::progress, this, &CaseDocument::fullAnalysisProgress);
     connect(m_runner, &AnalysisRunner::finished, this, &CaseDocument::fullAnalysisArrived);
@@ -105,11 +106,9 @@ bool CaseDocument::open(const QString& path, QString* error)
 {
     try {
         core::Case c = core::readCaseFile(path.toStdString());
-        if (!c.pedestrian) {
+        if (!c.pedestrian && !c.edr) {
             if (error)
-                *error = tr("%1 holds no pedestrian analysis; this window edits "
-                            "pedestrian-throw cases.")
-                             .arg(path);
+                *error = tr("%1 holds neither a pedestrian nor an EDR analysis.").arg(path);
             return false;
         }
         reset(std::move(c), QFileInfo(path).absoluteFilePath());
@@ -125,9 +124,9 @@ bool CaseDocument::openText(const QByteArray& text, const QString& name, QString
 {
     try {
         core::Case c = core::readCase(text.toStdString(), name.toStdString());
-        if (!c.pedestrian) {
+        if (!c.pedestrian && !c.edr) {
             if (error)
-                *error = tr("%1 holds no pedestrian analysis.").arg(name);
+                *error = tr("%1 holds neither a pedestrian nor an EDR analysis.").arg(name);
             return false;
         }
         reset(std::move(c), QString());
@@ -141,20 +140,61 @@ bool CaseDocument::openText(const QByteArray& text, const QString& name, QString
 
 bool CaseDocument::save(const QString& path, QString* error)
 {
+    QByteArray text;
     try {
-        core::writeCaseFile(m_case, path.toStdString());
+        text = QByteArray::fromStdString(core::writeCase(m_case));
     } catch (const std::exception& e) {
         if (error)
             *error = tr("Could not save %1: %2").arg(path, QString::fromStdString(e.what()));
         return false;
     }
+    // The previous version first, then the new one, each replaced only once complete: a
+    // failure at any point leaves the case file as it was.
     const QString abs = QFileInfo(path).absoluteFilePath();
+    if (!keepBackup(abs, error) || !writeFileAtomically(abs, text, error))
+        return false;
+    m_diskStamp = diskStamp(abs, text);
     if (abs != m_path) {
         m_path = abs;
         m_case.baseDir = QFileInfo(abs).absolutePath().toStdString();
         emit filePathChanged();
     }
+    const bool unitsChanged = m_savedUnits != m_case.units;
+    m_savedUnits = m_case.units;
     m_undo->setClean();
+    if (unitsChanged)
+        emit modifiedChanged(isModified());
+    return true;
+}
+
+bool CaseDocument::changedOnDisk() const
+{
+    return !m_path.isEmpty() && changedSince(m_path, m_diskStamp);
+}
+
+bool CaseDocument::restoreRecovered(const QByteArray& caseText, const QString& path,
+                                    const DiskStamp& stamp, bool modified, QString* error)
+{
+    try {
+        const QFileInfo info(path);
+        const std::string name =
+            path.isEmpty() ? tr("recovered case").toStdString() : info.fileName().toStdString();
+        const std::filesystem::path base =
+            path.isEmpty() ? std::filesystem::path()
+                           : std::filesystem::path(info.absolutePath().toStdString());
+        reset(core::readCase(caseText.toStdString(), name, base), path);
+    } catch (const std::exception& e) {
+        if (error)
+            *error = QString::fromStdString(e.what());
+        return false;
+    }
+    // The stamp of the file as the recovered work knew it, so that a change on disk since
+    // then is still noticed before it is overwritten.
+    m_diskStamp = stamp;
+    if (modified) {
+        m_undo->resetClean();
+        emit modifiedChanged(true);
+    }
     return true;
 }
 
@@ -169,15 +209,18 @@ void CaseDocument::reset(core::Case c, const QString& path)
 {
     m_case = std::move(c);
     m_path = path;
+    m_diskStamp = path.isEmpty() ? DiskStamp() : diskStamp(path);
     // A full analysis of the previous case is of no use for this one.
     m_runner->cancel();
     m_full.reset();
     m_undo->clear();
     m_undo->setClean();
+    m_savedUnits = m_case.units;
     evaluate();
+    evaluateEdr();
     // A case that leaves inputs to its fit or solve has forward outputs only after them: run
     // them at once, as `trajecta-cli run` would.
-    if (!m_forward.outputs && !core::hasError(m_forward.diagnostics) &&
+    if (m_case.pedestrian && !m_forward.outputs && !core::hasError(m_forward.diagnostics) &&
         (m_case.pedestrian->fit || m_case.pedestrian->solve))
         startFullAnalysis();
     emit filePathChanged();
@@ -191,9 +234,14 @@ void CaseDocument::setUnitSystem(core::UnitSystem system)
     // A view of the same values: no undo step, the values stay as they are.
     if (system == m_case.units)
         return;
+    const bool wasModified = isModified();
     m_case.units = system;
     wordDiagnostics();
+    evaluateEdr();
     emit unitSystemChanged();
+    // The file records the unit system: a switch is a change to save (no undo step).
+    if (isModified() != wasModified)
+        emit modifiedChanged(isModified());
 }
 
 const core::PedestrianAnalysis& CaseDocument::analysis() const
@@ -422,6 +470,13 @@ void CaseDocument::evaluate()
     // checks, so that the GUI, the command line and the report say the same.
     ++m_evaluations;
     ++m_revision;
+    if (!m_case.pedestrian) {
+        // An EDR-only case: nothing for the pedestrian workspace to show.
+        m_forward = {};
+        m_caseInputs = {};
+        m_texts.clear();
+        return;
+    }
     core::AnalysisOptions options;
     options.stages = core::AnalysisStages::Forward;
     m_forward = core::analysePedestrian(pedestrian(), options);
@@ -463,6 +518,115 @@ void CaseDocument::fullAnalysisArrived(const core::PedestrianAnalysis& analysis,
         emit evaluated();
     }
     emit fullAnalysisFinished(current);
+}
+
+} // namespace trajecta::ui
+
+// ---- The EDR section ---------------------------------------------------------------------
+
+namespace trajecta::ui {
+
+const core::PedestrianCase& CaseDocument::pedestrian() const
+{
+    static const core::PedestrianCase none{};
+    return m_case.pedestrian ? *m_case.pedestrian : none;
+}
+
+void CaseDocument::newEdrCase()
+{
+    // Round values of a mid-size car struck on its right side behind the axle, inside every
+    // physical limit, so that the new case computes at once and shows what each field expects.
+    static const char* const kNewEdrCase = R"({
+  "trajecta": 1,
+  "edr": {
+    "vehicles": {
+      "1": {"name": "Vehicle 1", "weight": "3000 lb", "length": "190 in", "width": "70 in",
+            "wheelbase": "107 in", "impulse_centroid": ["-6 ft", "1.5 ft"]},
+      "2": {"name": "Vehicle 2", "weight": "3500 lb", "length": "200 in", "width": "73 in",
+            "wheelbase": "112 in", "impulse_centroid": ["7 ft", "0 ft"], "heading": "-90 deg"}
+    },
+    "restitution": 0.1,
+    "recorders": [
+      {"name": "EDR 1", "vehicle": "1", "position": ["-0.5 ft", "0 ft"],
+       "dv": ["2 mph", "-6 mph"]}
+    ]
+  }
+})";
+    core::Case c = core::readCase(kNewEdrCase, "new EDR case");
+    c.title = tr("Untitled EDR case").toStdString();
+    c.units = m_case.units;
+    reset(std::move(c), QString());
+}
+
+void CaseDocument::setEdr(const core::EdrCase& after, const QString& text)
+{
+    if (!m_case.edr)
+        return;
+    m_undo->push(new EdrEditCommand(this, m_case.edr, after, m_mergeKey, text));
+}
+
+void CaseDocument::restoreEdr(const std::optional<core::EdrCase>& edr)
+{
+    m_case.edr = edr;
+    evaluateEdr();
+    emit edrChanged();
+}
+
+void CaseDocument::evaluateEdr()
+{
+    // The best estimates and every diagnostic of `trajecta-cli run`'s EDR analysis; the
+    // Monte Carlo runs on request (the EDR workspace's Monte Carlo panel).
+    m_edrTexts.clear();
+    if (!m_case.edr) {
+        m_edrAnalysis = {};
+        return;
+    }
+    core::EdrAnalysisOptions options;
+    options.monteCarlo = false;
+    m_edrAnalysis = core::analyseEdr(*m_case.edr, options);
+    for (const core::Diagnostic& d : m_edrAnalysis.allDiagnostics())
+        m_edrTexts << diagnosticMessage(d, m_case.units);
+}
+
+namespace {
+/// One edit of the case details: before and after.
+class DetailsCommand : public QUndoCommand {
+public:
+    DetailsCommand(CaseDocument* doc, CaseDocument::Details before, CaseDocument::Details after)
+        : QUndoCommand(CaseDocument::tr("Edit case details")), m_doc(doc),
+          m_before(std::move(before)), m_after(std::move(after))
+    {
+    }
+    void undo() override { m_doc->restoreDetails(m_before); }
+    void redo() override { m_doc->restoreDetails(m_after); }
+
+private:
+    CaseDocument* m_doc;
+    CaseDocument::Details m_before, m_after;
+};
+} // namespace
+
+CaseDocument::Details CaseDocument::details() const
+{
+    return {QString::fromStdString(m_case.title), QString::fromStdString(m_case.investigator),
+            QString::fromStdString(m_case.date), QString::fromStdString(m_case.notes)};
+}
+
+void CaseDocument::setDetails(const Details& details)
+{
+    if (details == this->details())
+        return;
+    m_undo->push(new DetailsCommand(this, this->details(), details));
+}
+
+void CaseDocument::restoreDetails(const Details& details)
+{
+    m_case.title = details.title.toStdString();
+    m_case.investigator = details.investigator.toStdString();
+    m_case.date = details.date.toStdString();
+    m_case.notes = details.notes.toStdString();
+    // The analysis does not read the details: it stays the analysis of the case.
+    emit detailsChanged();
 }
 
 } // namespace trajecta::ui

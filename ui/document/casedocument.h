@@ -11,6 +11,8 @@
 // diagnostics in the GUI's words (document/diagnostictext.h).
 
 #include "casefile/casefile.h"
+#include "document/filesafety.h"
+#include "edr/analysis.h"
 #include "pedestrian/analysis.h"
 #include "pedestrian/model.h"
 
@@ -37,20 +39,36 @@ public:
     ~CaseDocument() override;
 
     const core::Case& caseData() const { return m_case; }
-    const core::PedestrianCase& pedestrian() const { return *m_case.pedestrian; }
+    /// The pedestrian section; an EDR-only case has none (hasPedestrian() false), and this is
+    /// then an empty section that the pedestrian workspace does not show.
+    const core::PedestrianCase& pedestrian() const;
+    bool hasPedestrian() const { return m_case.pedestrian.has_value(); }
     QUndoStack* undoStack() const { return m_undo; }
 
     // Files. Errors come back as text naming the file and the JSON location.
     QString filePath() const { return m_path; }
     /// File name, or the case title for an untitled case.
     QString displayName() const;
-    bool isModified() const { return !m_undo->isClean(); }
+    /// Unsaved edits, or a unit system other than the file's (Save writes it).
+    bool isModified() const { return !m_undo->isClean() || m_case.units != m_savedUnits; }
     void newCase();
     bool open(const QString& path, QString* error);
     /// Loads case text that has no file (the bundled example): Save asks for a name.
     bool openText(const QByteArray& text, const QString& name, QString* error);
+    /// Writes the case atomically (document/filesafety.h), keeping the file it replaces as
+    /// NAME.trajecta.json~; on failure the file on disk is untouched and `error` says why.
     bool save(const QString& path, QString* error);
     bool revert(QString* error);
+    /// True when filePath() was changed on disk by someone else since it was opened or last
+    /// saved: ask before overwriting it.
+    bool changedOnDisk() const;
+    /// The stamp of filePath() when it was opened or last saved (kept by the autosave).
+    const DiskStamp& diskStampAtLoad() const { return m_diskStamp; }
+    /// Puts recovered work in place (document/autosave.h): the case text, the file it
+    /// belongs to (empty for an untitled case), that file's stamp when it was opened, and
+    /// whether it had unsaved changes.
+    bool restoreRecovered(const QByteArray& caseText, const QString& path, const DiskStamp& stamp,
+                          bool modified, QString* error);
 
     // The core's analysis of the case as it is now: the full analysis when one was run
     // since the last edit (and not cancelled), else the forward stage of the last edit.
@@ -127,8 +145,37 @@ public:
     /// Several inputs at once (fitted or solved values) as one step named `text`.
     void setInputValues(const std::map<std::string, double>& si, const QString& text);
 
+    /// The case's own details, printed at the head of the report.
+    struct Details {
+        QString title, investigator, date, notes;
+        bool operator==(const Details&) const = default;
+    };
+    Details details() const;
+    /// Sets the details as one undo step (none when nothing changes).
+    void setDetails(const Details& details);
+    /// Used by the details' undo command.
+    void restoreDetails(const Details& details);
+
     /// Used by the undo commands: puts `pc` in place and announces the change.
     void restorePedestrian(const core::PedestrianCase& pc, Change change, const QString& name);
+
+    // The EDR section (docs/edr-offaxis.md). After every EDR edit the document runs the best
+    // estimates of the same analysis `trajecta-cli run` runs (core::analyseEdr without the
+    // Monte Carlo), so that the EDR workspace shows the core's numbers and diagnostics.
+    bool hasEdr() const { return m_case.edr.has_value(); }
+    /// The EDR section, or nullptr.
+    const core::EdrCase* edr() const { return m_case.edr ? &*m_case.edr : nullptr; }
+    /// The best-estimate EDR analysis of the case as it is (empty without an EDR section).
+    const core::EdrAnalysis& edrAnalysis() const { return m_edrAnalysis; }
+    /// edrAnalysis().allDiagnostics() in the GUI's words and the display units.
+    const QStringList& edrDiagnosticTexts() const { return m_edrTexts; }
+    /// Replaces the EDR section as one undo step named `text`; between
+    /// beginInteractiveEdit() and endInteractiveEdit() (a drag) the edits merge into one.
+    void setEdr(const core::EdrCase& after, const QString& text);
+    /// Starts a new, untitled case holding only an EDR section (two vehicles, one recorder).
+    void newEdrCase();
+    /// Used by the undo commands: puts `edr` in place and announces the change.
+    void restoreEdr(const std::optional<core::EdrCase>& edr);
 
 signals:
     void caseReset();
@@ -139,6 +186,7 @@ signals:
     void solveSpecChanged();
     void impactPointSpecChanged();
     void unitSystemChanged();
+    void detailsChanged();
     /// analysis() changed: outputs, validity and warnings were recomputed (after an edit,
     /// or when a full analysis of the current case arrived).
     void evaluated();
@@ -149,18 +197,22 @@ signals:
     void fullAnalysisFinished(bool current);
     void filePathChanged();
     void modifiedChanged(bool modified);
+    /// The EDR section changed (edit, undo): edrAnalysis() was recomputed.
+    void edrChanged();
 
 private:
     void reset(core::Case c, const QString& path);
     void push(core::PedestrianCase after, Change change, const std::string& name,
               const QString& text, bool mergeable);
     void evaluate();
+    void evaluateEdr();
     void wordDiagnostics();
     void fullAnalysisArrived(const core::PedestrianAnalysis& analysis, quint64 revision);
     core::Quantity newQuantity(const std::string& name, double si) const;
 
     core::Case m_case;
     QString m_path;
+    DiskStamp m_diskStamp; ///< of m_path when it was opened or last saved
     QUndoStack* m_undo;
     AnalysisRunner* m_runner;
     int m_mergeKey = 0;
@@ -172,6 +224,9 @@ private:
     core::PedestrianInputs m_caseInputs; ///< inputs() when the analysis has none
     QStringList m_texts;
     quint64 m_evaluations = 0;
+    core::UnitSystem m_savedUnits = core::UnitSystem::Imperial; ///< as the file has it
+    core::EdrAnalysis m_edrAnalysis;
+    QStringList m_edrTexts;
 };
 
 } // namespace trajecta::ui
