@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 cmake_minimum_required(VERSION 3.25)
 project(Trajecta VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Traffic-crash reconstruction: pedestrian throw and EDR delta-V")

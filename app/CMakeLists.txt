@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 # The main()s: trajecta-cli (headless), trajecta-report (its report command) and trajecta (GUI).
 
 include(GNUInstallDirs)

@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 # The core: plain C++20 with no Qt include and no Qt link, so that it can be tested,
 # benchmarked and reused headless. One static library per domain folder, each linking only
 # what it uses; includes are written with the folder ("pedestrian/model.h").

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
 # One command from a fresh Debian 12 machine to a running Trajecta (README, "Quick start"):
 #   packaging/bootstrap.sh demo   install the packages, build, open the GUI on the S8 example
 #                                 (no display: run trajecta-cli on it instead)

@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 # The figure layer: every picture Trajecta shows or prints (scene diagram, throw plot, time
 # plot, tornado, EDR heat map, Monte Carlo histogram), built from typed core results, a unit
 # system and a size, and painted onto any QPainter (a widget, an image, a PDF page). It knows

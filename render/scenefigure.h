@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // The scene to scale: the road with its grade, the vehicle at first contact, separation and

@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 # One Qt Test executable per area (the folders mirror core/ and ui/), each registered with CTest and run offscreen in the C
 # locale. Reference data (examples, published pulse tables) come in as compile definitions.
 set(TRAJECTA_EXAMPLES_DIR "${PROJECT_SOURCE_DIR}/resources/examples")

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Runs the built trajecta-cli as a user would, for the tests of the command line. The test
 // target defines TRAJECTA_CLI_PATH (the executable, from $<TARGET_FILE:trajecta-cli>).
 #pragma once

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The published ARC-CSI 2017 staged pedestrian tests S8, M6 and S2a as Han-Brach inputs
 // (docs/pedestrian-throw.md, "Validation data"), written once in the paper's imperial units and
 // converted through units.h. Shared by the tests and the benchmarks, so that every program

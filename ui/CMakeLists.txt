@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 # The Qt Widgets front end, one target per folder. Everything physical comes from
 # Trajecta::Core; these libraries only show it and turn user actions into document edits.
 #

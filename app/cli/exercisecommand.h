@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // `trajecta-cli exercise show|grade|strip` (docs/exercises.md): a trainer's tools for

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // trajecta-cli: runs and checks case files without a display (docs/case-file-and-cli.md).
 // Only argument parsing lives here; the computation is trajecta::core::analyseCase (run:
 // every stage, through runCase; check: the forward stage). The program links the core only,

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // trajecta: the desktop application. Argument parsing only; the window is in ui/.
 
 #include "document/casedocument.h"

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // trajecta-report: the report the GUI prints, rendered as a vector PDF without a display
 // (docs/case-file-and-cli.md, "report"). Its own program because it needs Qt (Widgets,
 // Charts, PrintSupport): trajecta-cli, which links only the core, hands `trajecta-cli report

@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 # The case file (docs/case-file.md): JSON in, typed cases out, every problem named by its
 # JSON location; and back to JSON with the user's units and text.
 trajecta_core_library(trajecta_casefile

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // The case file (`.trajecta.json`, docs/case-file-and-cli.md): what an investigator keeps and

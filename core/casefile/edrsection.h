@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // The `edr` section of a case file (docs/case-file-and-cli.md, "EDR analysis"): two vehicles,

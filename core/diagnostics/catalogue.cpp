@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The catalogue of every diagnostic code the core emits, with its English template. One
 // table: the output module fills it in the run's units, the desktop application translates
 // it (lupdate extracts TRAJECTA_TRANSLATE_NOOP under the context "Diagnostic").

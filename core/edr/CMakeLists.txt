@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 # EDR delta-V: the off-axis correction of recorder readings to the centre of gravity
 # (docs/edr-offaxis.md), the recorder-accuracy corridor, Monte Carlo and position maps; the
 # rule table of the inputs, the typed case and its analysis with diagnostics. No JSON: the

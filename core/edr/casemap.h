@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // The position map of a case (docs/edr-offaxis.md, "Maps"), as `trajecta-cli map` and the

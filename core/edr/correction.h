@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // The off-axis correction of Scurlock, Rich and Poe (2019), docs/edr-offaxis.md: from a delta-V

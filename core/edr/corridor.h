@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // The recorder-accuracy model (docs/edr-offaxis.md, "The delta-V corridor"): from GM module

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // Maps of the off-axis correction over candidate recorder positions (docs/edr-offaxis.md, "Maps

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // The rule table of the EDR analysis's inputs (docs/edr-offaxis.md, docs/case-file-and-cli.md

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // A planar vector for the EDR engine: vehicle-frame positions (m) and delta-Vs (m/s) in SAE

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // A vehicle of an EDR delta-V analysis (docs/edr-offaxis.md): mass, yaw inertia (given, or

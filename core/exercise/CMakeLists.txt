@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 # Training exercises (docs/exercises.md): the `exercise` block of a case file, the student's
 # copy and grading against the analysis of the case, and the JSON of show and grade.
 trajecta_core_library(trajecta_exercise

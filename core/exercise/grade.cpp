@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Grading: the expected answers are read from the analysis of the case as the student works
 // it (exercise.h), never from a number typed in the file.
 #include "exercise/exercise.h"

@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 # The output module: the `run` document and the map CSV, written from the analyses.
 trajecta_core_library(trajecta_output
   runoptions.h

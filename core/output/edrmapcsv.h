@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // The position map of a case as the CSV of `trajecta-cli map` (docs/case-file-and-cli.md):

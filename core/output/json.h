@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // Numbers and quantities in the JSON that `trajecta-cli run` prints (docs/case-file-and-cli.md):

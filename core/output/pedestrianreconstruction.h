@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // The pedestrian reconstruction of one case, as the `run` output JSON (docs/case-file-and-cli.md):

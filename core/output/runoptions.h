@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // Options of `trajecta-cli run` (docs/case-file-and-cli.md), as plain values so that the GUI and

@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 # Pedestrian throw: the Han-Brach Type II model (docs/pedestrian-throw.md), its fit to
 # evidence, inverse solves, Type I empirical checks and uncertainty.
 trajecta_core_library(trajecta_pedestrian

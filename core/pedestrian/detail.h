@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // Internal helpers shared by the fit, the solve and the uncertainty analysis: name lookups

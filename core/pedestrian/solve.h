@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // Inverse problems of the Han-Brach model (docs/pedestrian-throw.md, "Inverse problems users

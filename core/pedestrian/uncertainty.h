@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // Uncertainty of a pedestrian reconstruction: a one-at-a-time high/low table (tornado) and

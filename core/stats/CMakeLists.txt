@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #Statistics shared by every Monte Carlo : the one random - number generator with its
 #stream - per - chunk seeding, the distributions of case -file uncertainties truncated to
 #physical limits, and the one percentile rule.

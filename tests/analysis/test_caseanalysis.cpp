@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The typed analyses (pedestrian/analysis.h, analysis/caseanalysis.h): diagnostics with their
 // codes, JSON locations and quantity arguments in SI; the checks the GUI used to make alone
 // (a ground impact that stops the pedestrian, evidence the model misses by more than 10 %,

@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 # Benchmarks (Google Benchmark): run by hand, or with `ctest -L benchmark` from the build.
 # They are not part of the default test run; figures go into the README.
 find_package(benchmark REQUIRED)

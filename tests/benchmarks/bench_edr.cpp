@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // EDR engine speed (targets: 10^6 Monte Carlo samples of the whole chain for one recorder
 // in <= 10 ms on 2 cores (issue 13; the whole command-line run against numpy is
 // cli_vs_numpy.sh); a 400 x 160 position map in <= 5 ms). Inputs: recorder A of the

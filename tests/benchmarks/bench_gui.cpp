@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Desktop application speed (issue 5): an input edit must reach the outputs, the scene
 // diagram and both plots, painted, within 16 ms; start to first paint within 1 s.
 // Run offscreen: QT_QPA_PLATFORM=offscreen bench_gui

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Forward evaluations of the Han-Brach model per second (target: >= 10 million on one core).
 #include "publishedcases.h"
 #include "pedestrian/model.h"

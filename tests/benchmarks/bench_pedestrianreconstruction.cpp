@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Speed targets of the pedestrian reconstruction (issue 3):
 //   one 4-parameter fit to 4 measurements          <= 20 ms
 //   100 000 speed-from-throw-distance samples      <= 0.5 s on 2 cores

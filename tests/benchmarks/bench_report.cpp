@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The report of a case, offscreen (what `trajecta-cli report` and File > Print do): the
 // case analysed once (core::analyseCase), the figures prepared, the pages laid out twice
 // (count, then paint) and the PDF written, for S8 (fit, Monte Carlo, five figures) and the

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
 # Whole-process cost of the EDR Monte Carlo: `trajecta-cli run` on recorder A of the 2018
 # IPTM crash test 3 (iptm2018-recorder-a.trajecta.json, 10^6 samples) against the numpy
 # version of the same chain (edr_numpy.py), each started RUNS times in turn; then the peak

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
 """The EDR Monte Carlo of recorder A of the 2018 IPTM crash test 3, vectorised in numpy.
 
 A yardstick for tests/benchmarks/cli_vs_numpy.sh: the same chain as core/edr/montecarlo.cpp

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Case files (docs/case-file-and-cli.md, "Format"): reading, writing and round trips that keep the
 // user's units and text, every uncertainty form, and one row per class of bad input with the
 // JSON location it must name.

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // EDR pulse tables and the `edr` case-file section: import of the published CDR tables and
 // the end of the crash pulse, the error-source checks as diagnostics, case-file errors with
 // their JSON locations, the rule table, the typed round trip, the analysis's diagnostics

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Hostile case files (tests/README.md, "Fuzzing"): whatever a case file holds, reading it
 // takes time and memory linear in its size and ends in a clear message with exit 2, never a
 // hang, a crash, an "internal error" or an infinite value. The time bounds below are

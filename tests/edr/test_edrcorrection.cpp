@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The EDR off-axis correction (docs/edr-offaxis.md) against the published worked example of
 // Scurlock, Rich and Poe (2019) for recorder A of the 2018 IPTM crash test 3, and the
 // physics that must hold whatever the inputs: Newton's third law, momentum, the R0 line,

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Pulse-table import (core/edr/pulseimport.h): the published recorder-A table of the 2018
 // IPTM crash test 3 as the example ships it and as spreadsheets and CDR report viewers write
 // it (semicolons, decimal commas, a byte-order mark, quoted headers with units in brackets,

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Searching text for the secrets of an exercise (its hidden input values and truths) in
 // every form they could be printed in, for the tests of the command line and of student mode.
 #pragma once

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Training exercises (docs/exercises.md): the bundled gallery grades its own expected answers
 // as correct and answers 50 % off as incorrect; neither `show` nor a student's copy holds a
 // hidden value or a truth in any unit it could be printed in; bad answers and student's

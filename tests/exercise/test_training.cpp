@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Student mode in the desktop application (docs/exercises.md): Help > Training Gallery lists
 // the bundled exercises; opening one gives the document the student's case, so that no
 // widget of the window shows a hidden value or a truth before Reveal; the task panel checks,

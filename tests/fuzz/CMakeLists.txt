@@ -1,3 +1,6 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 # libFuzzer harnesses (tests/fuzz/README.md): the case reader, the quantity parser and the
 # pulse-table importer, each with its seed corpus (corpus/<harness>/) and dictionary, under
 # AddressSanitizer and UndefinedBehaviorSanitizer. TRAJECTA_BUILD_FUZZERS=ON in a build tree of

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // libFuzzer harness of the case reader (tests/README.md, "Fuzzing"): any bytes are read as a
 // case file the way `trajecta-cli check` reads one. A refusal must be a CaseFileError that
 // names at least one problem; any other exception, a crash, a hang or a sanitizer report is

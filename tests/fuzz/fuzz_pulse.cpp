@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // libFuzzer harness of the pulse-table importer (tests/README.md, "Fuzzing"): any text is read
 // as a CDR pulse table. A refusal is an EdrPulseError; a table that reads has finite samples
 // in increasing time, an end of pulse inside the record, and warnings that can be written.

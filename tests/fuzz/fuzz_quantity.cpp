@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // libFuzzer harness of the quantity parser (tests/README.md, "Fuzzing"): any text is read as
 // a quantity of every dimension, alone and as a case-file value with its uncertainty. A
 // quantity that parses has a finite SI value and reads back from its own text to the same

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SPDX-FileCopyrightText: 2026 The Trajecta authors
 # Runs every libFuzzer harness for a while (tests/fuzz/README.md):
 #   tests/fuzz/run.sh BUILD_DIR [SECONDS_EACH]      (default 20 s each, as in CI)
 # BUILD_DIR is a tree configured with TRAJECTA_BUILD_FUZZERS=ON and the harnesses built. Each

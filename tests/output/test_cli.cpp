@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // trajecta-cli as users run it (docs/case-file-and-cli.md, "Command line"): the published S8, M6
 // and S2a outputs from `run`, unit systems, one test per error class (exit 2, the JSON
 // location on stderr, nothing on stdout), exit 3 for an impossible case, determinism (runs and

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // `trajecta-cli run` on the pedestrian evidence users bring (docs/pedestrian-throw.md, "Inverse
 // problems users solve"): a solved or fitted input the case leaves out feeds the forward
 // outputs; the point of impact from an EDR speed (`pedestrian.impact_point`) with its

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // `trajecta-cli run` with the reconstruction sections (docs/case-file-and-cli.md, "run output"):
 // "fit", "solve", "typeI", "uncertainty" and their warnings, from the published example
 // and from a solve case, as users run it.

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // trajecta-cli on EDR cases (docs/case-file-and-cli.md): the "edr" key of `run` for the bundled
 // 2018 IPTM test 3, `check`, `map ... -o FILE.csv`, and the exit statuses: 2 for a bad
 // edr section (with its JSON location), 3 for a recorder on the R0 line.

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Golden outputs: `trajecta-cli run` on every bundled example (resources/examples/
 // *.trajecta.json) against the committed document in tests/golden/<name>.json. Strings,
 // keys, key order, booleans and nulls must match exactly; numbers within a relative 1e-9

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Global least-squares fits of the Han-Brach model (pedestrianfit.h) against the published
 // ARC-CSI 2017 trials (docs/pedestrian-throw.md, "Validation data"), synthetic data from the
 // forward model, output limits as constraints, and the vaulted rider.

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The Han-Brach forward model against the published ARC-CSI 2017 tables
 // (docs/pedestrian-throw.md, "Validation data"). Inputs are published to three decimals, so
 // outputs are compared within 0.03 (ft, ft/s, s); tau_c is compared within 0.005 s with the

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The reconstruction sections of `run` (pedestrianreconstruction.h) from case files: the
 // published examples' fits in imperial and metric views (same Q, same parameters), a solve
 // with its outputs, the Type I checks and the uncertainty analysis, and errors reported in

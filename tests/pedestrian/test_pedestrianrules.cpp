@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The rule table of the pedestrian inputs and outputs (pedestrian/rules.h) and every list
 // derived from it: the info tables, the published validation ranges (each warns just
 // outside and not just inside), the physical limits (errors, strict enough that no output

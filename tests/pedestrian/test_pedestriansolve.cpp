@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Inverse problems of the Han-Brach model (pedestriansolve.h): solve after forward returns
 // the input; no root, several roots and infeasible brackets give their messages; the
 // published rest-separation, EDR point-of-impact and skid-to-impact examples

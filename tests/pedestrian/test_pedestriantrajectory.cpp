@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Pedestrian CG and vehicle positions through the phases, and the throw-distance band:
 // the phase boundaries must land on the model's own outputs (Han-Brach, docs/pedestrian-throw.md).
 

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Tornado and Monte Carlo of the pedestrian reconstruction (pedestrianuncertainty.h):
 // reproducible by seed and independent of the thread count, percentiles that converge
 // with their stated sampling error, truncation and out-of-domain samples counted.

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Type I throw formulas (typeone.h) against the published use (docs/pedestrian-throw.md, "Type I
 // checks": s_p = 40.6 ft -> 19.7, 28.3, 35.4 mph with the Wood hybrid minimum, mean and
 // maximum) and against their own definitions (Searle's minimum over the launch angle).

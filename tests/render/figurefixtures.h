@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Figure data from the bundled examples, shared by the figure and the view tests: the S8
 // pedestrian case (its model, tornado and Monte Carlo) and the IPTM test 3 EDR case (its
 // correction map for recorder A and the closing-speed Monte Carlo).

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The figure layer offscreen: every figure paints a non-blank picture at two sizes; the heat
 // map's R0 overlay lies where the engine puts the R0 line; the viridis table has the
 // published values; a dark palette gives a dark legend box with contrasting text; text and

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The interactive views over the figures, offscreen: the document views repaint from their
 // figures and read out the values under the cursor; the scene zooms about the cursor, pans
 // by dragging and fits again; the tornado, heat map and histogram views paint their figures

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The shared sampler of every Monte Carlo (core/stats): the generator and its seeding rule
 // pinned against an independent implementation of splitmix64, xoshiro256+ and the
 // Marsaglia polar method; the distributions of case-file uncertainties and their

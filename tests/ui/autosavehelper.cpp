@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // A helper of test_autosave, run as a child process so that it can be killed with SIGKILL
 // like a real session: the real main window and document, offscreen.
 //

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The desktop application never loses work: atomic saves with a backup, a write error that
 // leaves the old file, the changed-on-disk prompt, autosave and recovery, and the kill tests
 // (SIGKILL during a save; SIGKILL after an autosave, then a restart).

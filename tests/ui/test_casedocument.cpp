@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // CaseDocument: edits re-evaluate the model, undo/redo, slider merge, save/open round trip,
 // the unit switch as a view, inline errors; the analysis is the core's (its forward stage
 // after every edit, the full one on request) and its words are the core's diagnostics,

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The EDR workspace offscreen (issue 9): the IPTM example opens in it with its four
 // recorders; dragging a recorder changes the results exactly as the engine computes them, is
 // one undo step, and undo restores the previous values exactly; the maps are not blank and

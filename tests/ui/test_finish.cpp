@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The desktop's fit and finish (issue 10), offscreen: the window fits a 1366 x 768 screen and
 // a readout never widens it; typed values with units; every view follows undo and unit
 // switches; legible tables and a dark-palette legend; the fit's words; files that keep their

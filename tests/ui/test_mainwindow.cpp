@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The main window offscreen: a field edit reaches outputs, scene and plots; the unit switch
 // changes the display only; slider drags are one undo step; fit in the worker with cancel;
 // solve; keyboard order and accessible names; the window renders to a non-blank image.

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The printed report (ReportWriter, trajecta-cli report, File > Export Report): the PDF's
 // text holds the core's numbers in the case's units, the method's sources and the
 // assumptions; its pages are not blank and carry the figures; the command line writes a PDF

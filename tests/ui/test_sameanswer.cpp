@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // One case, one answer: the desktop application's document, `trajecta-cli run` and the
 // report of the same case give the same outputs and the same findings. For every bundled
 // pedestrian example and an edited S8 (vc0 raised until the evidence no longer fits), the

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // Edit > Settings (each key of document/settings.h, applied on OK, kept across a restart)
 // and Help > About (licence, components, citations, About Qt), offscreen.
 

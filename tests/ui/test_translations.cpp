@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 // The German and Spanish interface (translations/, ui/i18n/): the compiled catalogues load
 // with Qt's own; the main window's menus speak the language and keep one mnemonic per
 // letter in every menu; the catalogues are finished (at most 5 % unfinished, nothing

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // Runs the full pedestrian analysis of a case (core/pedestrian/analysis.h: forward outputs,

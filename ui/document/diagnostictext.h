@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // The GUI's words for a core::Diagnostic: the catalogue's English template

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // The live maps of the EDR workspace (docs/edr-offaxis.md, "Maps of the correction over

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // Import of a recorder's crash pulse (docs/edr-offaxis.md, "Recorded pulses"): a CSV file or

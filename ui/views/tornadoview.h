@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #pragma once
 
 // The tornado of an uncertainty study on screen (render::TornadoFigure); the row under the
