@@ -9,6 +9,8 @@
 #include "document/casedocument.h"
 #include "document/filesafety.h"
 #include "mainwindow.h"
+#include "panels/tableactions.h"
+#include "report/reportwriter.h"
 
 #include <QAbstractButton>
 #include <QAction>
@@ -23,6 +25,7 @@
 #include <QRandomGenerator>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -89,6 +92,7 @@ private slots:
     void init();
     void saveKeepsThePreviousVersion();
     void writeErrorLeavesTheOldFile();
+    void exportsOnAFullDiskLeaveTheOldFile();
     void changedOnDiskIsNoticed();
     void changedOnDiskPromptAppears();
     void autosaveRoundTrip();
@@ -183,6 +187,56 @@ void TestAutosave::writeErrorLeavesTheOldFile()
     // Once there is room again, the save goes through.
     QVERIFY2(doc.save(path, &error), qPrintable(error));
     QVERIFY(!doc.isModified());
+}
+
+void TestAutosave::exportsOnAFullDiskLeaveTheOldFile()
+{
+    // The GUI's other written files (the report PDF, a results table's CSV) go through the
+    // same atomic writer: on a full disk the previous file stays as it was.
+    ui::CaseDocument doc;
+    QString error;
+    QVERIFY(doc.open(example("arc-csi-2017-s8.trajecta.json"), &error));
+    ui::ReportOptions options;
+    options.caseFileName = QStringLiteral("arc-csi-2017-s8.trajecta.json");
+    options.run.samples = 200;
+    const QString pdf = QDir(m_dir).filePath(QStringLiteral("report.pdf"));
+    QVERIFY2(ui::ReportWriter(doc.caseData(), options).writePdf(pdf, &error), qPrintable(error));
+    const QByteArray pdfBefore = readAll(pdf);
+    QVERIFY(pdfBefore.startsWith("%PDF"));
+
+    QTableWidget table(40, 3);
+    for (int r = 0; r < table.rowCount(); ++r)
+        for (int c = 0; c < table.columnCount(); ++c)
+            table.setItem(r, c, new QTableWidgetItem(QStringLiteral("cell %1,%2").arg(r).arg(c)));
+    const QString csv = QDir(m_dir).filePath(QStringLiteral("table.csv"));
+    QVERIFY2(ui::exportTableCsv(&table, csv, &error), qPrintable(error));
+    const QByteArray csvBefore = readAll(csv);
+    QVERIFY(csvBefore.size() > 512);
+    table.item(0, 0)->setText(QStringLiteral("changed"));
+
+    struct rlimit old {};
+    QCOMPARE(getrlimit(RLIMIT_FSIZE, &old), 0);
+    const auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);
+    struct rlimit small = old;
+    small.rlim_cur = 512;
+    QCOMPARE(setrlimit(RLIMIT_FSIZE, &small), 0);
+    QString pdfError;
+    const bool pdfWritten = ui::ReportWriter(doc.caseData(), options).writePdf(pdf, &pdfError);
+    QString csvError;
+    const bool csvWritten = ui::exportTableCsv(&table, csv, &csvError);
+    setrlimit(RLIMIT_FSIZE, &old);
+    std::signal(SIGXFSZ, oldHandler);
+
+    QVERIFY(!pdfWritten);
+    QVERIFY2(pdfError.contains(pdf), qPrintable(pdfError));
+    QCOMPARE(readAll(pdf), pdfBefore);
+    QVERIFY(!csvWritten);
+    QVERIFY2(csvError.contains(csv), qPrintable(csvError));
+    QCOMPARE(readAll(csv), csvBefore);
+    QStringList files = QDir(m_dir).entryList(QDir::Files | QDir::Hidden);
+    files.removeAll(QStringLiteral("report.pdf"));
+    files.removeAll(QStringLiteral("table.csv"));
+    QVERIFY2(files.isEmpty(), qPrintable(files.join(QLatin1Char(' '))));
 }
 
 void TestAutosave::changedOnDiskIsNoticed()

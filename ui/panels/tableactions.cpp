@@ -1,4 +1,9 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #include "panels/tableactions.h"
+
+#include "document/filesafety.h"
 
 #include <QAction>
 #include <QApplication>
@@ -6,7 +11,6 @@
 #include <QFileDialog>
 #include <QHeaderView>
 #include <QMessageBox>
-#include <QSaveFile>
 #include <QTableWidget>
 
 namespace trajecta::ui {
@@ -74,19 +78,9 @@ QString tableText(const QTableWidget* table, QChar separator, bool selectedOnly)
 
 bool exportTableCsv(const QTableWidget* table, const QString& path, QString* error)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly)) {
-        if (error)
-            *error = TableActions::tr("Cannot write %1: %2").arg(path, f.errorString());
-        return false;
-    }
-    f.write(tableText(table, QLatin1Char(',')).toUtf8());
-    if (!f.commit()) {
-        if (error)
-            *error = TableActions::tr("Cannot write %1: %2").arg(path, f.errorString());
-        return false;
-    }
-    return true;
+    // Atomic, and checked byte for byte (document/filesafety.h): a full disk leaves the
+    // previous file as it was.
+    return writeFileAtomically(path, tableText(table, QLatin1Char(',')).toUtf8(), error);
 }
 
 void installTableActions(QTableWidget* table)

@@ -1,4 +1,9 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #include "report/reportwriter.h"
+
+#include "document/filesafety.h"
 
 #include "report/appendix.h"
 #include "report/edrsection.h"
@@ -6,12 +11,12 @@
 #include "report/reportlayout.h"
 #include "report/reporttext.h"
 
+#include <QBuffer>
 #include <QCoreApplication>
 #include <QLocale>
 #include <QPagedPaintDevice>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <QXmlStreamWriter>
 
 #include <memory>
@@ -281,15 +286,15 @@ int ReportWriter::render(QPagedPaintDevice* device)
 
 bool ReportWriter::writePdf(const QString& path, QString* error)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        if (error)
-            *error = tr("%1: cannot write: %2").arg(path, file.errorString());
-        return false;
-    }
+    // The PDF is made in memory and then replaces `path` in one step (filesafety), so a full
+    // disk or a crash leaves the previous report as it was. QSaveFile alone is not enough:
+    // Qt 6.4 commits a truncated file after a short buffered write.
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
     int pages = 0;
     {
-        QPdfWriter pdf(&file);
+        QPdfWriter pdf(&buffer);
         pdf.setResolution(300);
         pdf.setPageSize(QPageSize(m_impl->options.pageSize.value_or(defaultReportPageSize())));
         pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
@@ -304,18 +309,13 @@ bool ReportWriter::writePdf(const QString& path, QString* error)
             xmpMetadata(m_impl->c, m_impl->options.caseFileName, caseHash(), now));
         pages = render(&pdf);
     }
+    buffer.close();
     if (pages == 0) {
-        file.cancelWriting();
         if (error)
             *error = tr("%1: the PDF could not be started").arg(path);
         return false;
     }
-    if (!file.commit()) {
-        if (error)
-            *error = tr("%1: cannot write: %2").arg(path, file.errorString());
-        return false;
-    }
-    return true;
+    return writeFileAtomically(path, bytes, error);
 }
 
 } // namespace trajecta::ui

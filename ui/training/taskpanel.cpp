@@ -1,5 +1,9 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
 #include "training/taskpanel.h"
 
+#include "document/filesafety.h"
 #include "exercise/exercisejson.h"
 #include "units/units.h"
 
@@ -11,7 +15,6 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QScrollArea>
 #include <QVBoxLayout>
 
@@ -211,16 +214,8 @@ bool TaskPanel::exportScore(const QString& path, QString* error)
     }
     const std::string text =
         core::exerciseGradeJson(m_exercise, grade(), m_exercise.c.units).dump(2) + "\n";
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) ||
-        f.write(text.data(), static_cast<qint64>(text.size())) !=
-            static_cast<qint64>(text.size()) ||
-        !f.commit()) {
-        if (error)
-            *error = f.errorString();
-        return false;
-    }
-    return true;
+    // Atomic, and checked byte for byte (document/filesafety.h).
+    return writeFileAtomically(path, QByteArray::fromStdString(text), error);
 }
 
 void TaskPanel::exportScoreDialog()
@@ -231,7 +226,7 @@ void TaskPanel::exportScoreDialog()
         return;
     QString error;
     if (!exportScore(path, &error))
-        QMessageBox::warning(this, tr("Export Score"), tr("Cannot write %1: %2").arg(path, error));
+        QMessageBox::warning(this, tr("Export Score"), error);
 }
 
 } // namespace trajecta::ui
