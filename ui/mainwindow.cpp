@@ -522,6 +522,15 @@ void MainWindow::updateWorkspaces()
 
 void MainWindow::workspaceChanged(int index)
 {
+    // Only the workspace on show sets the window's minimum size: a hidden page's docks and
+    // maps must not make the window wider than a laptop's screen (QStackedWidget otherwise
+    // takes the largest minimum of all its pages).
+    for (int i = 0; i < m_workspaces->count(); ++i) {
+        QWidget* page = m_workspaces->widget(i);
+        const auto policy = i == index ? QSizePolicy::Preferred : QSizePolicy::Ignored;
+        page->setSizePolicy(policy, policy);
+        page->updateGeometry();
+    }
     const QList<QDockWidget*> docks = findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly);
     if (index == 1) {
         for (QDockWidget* d : docks)

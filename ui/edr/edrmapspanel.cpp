@@ -79,13 +79,15 @@ EdrMapsPanel::EdrMapsPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent)
     bar->addWidget(new QLabel(tr("|\u0394v^CG|")));
     bar->addWidget(m_magnitude);
     bar->addWidget(m_magnitudeUnit);
-    bar->addSpacing(12);
-    bar->addWidget(new QLabel(tr("Reading:")));
-    bar->addWidget(m_modification, 1);
-    bar->addWidget(m_corrections);
+    // The reading's choices on a row of their own, so that the maps fit a laptop's width.
+    auto* reading = new QHBoxLayout;
+    reading->addWidget(new QLabel(tr("Reading:")));
+    reading->addWidget(m_modification, 1);
+    reading->addWidget(m_corrections);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addLayout(bar);
+    layout->addLayout(reading);
     layout->addWidget(m_status);
     layout->addWidget(m_dvx, 1);
     layout->addWidget(m_dvy, 1);

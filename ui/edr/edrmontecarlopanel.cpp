@@ -74,8 +74,9 @@ EdrMonteCarloPanel::EdrMonteCarloPanel(CaseDocument* doc, QWidget* parent)
         m_known[k]->setRange(-500, 500);
         m_known[k]->setDecimals(2);
         m_known[k]->setEnabled(false);
-        known->addWidget(m_knownBoxes[k], 0, 2 * k);
-        known->addWidget(m_known[k], 0, 2 * k + 1);
+        // One known value per row: the panel stays narrow enough for its dock.
+        known->addWidget(m_knownBoxes[k], k, 0);
+        known->addWidget(m_known[k], k, 1);
         connect(m_knownBoxes[k], &QCheckBox::toggled, m_known[k], &QWidget::setEnabled);
         connect(m_knownBoxes[k], &QCheckBox::toggled, this, &EdrMonteCarloPanel::showRecorder);
         connect(m_known[k], &QDoubleSpinBox::valueChanged, this, &EdrMonteCarloPanel::showRecorder);
@@ -85,8 +86,8 @@ EdrMonteCarloPanel::EdrMonteCarloPanel(CaseDocument* doc, QWidget* parent)
     m_reference->setRange(0, 500);
     m_reference->setDecimals(2);
     m_reference->setEnabled(false);
-    known->addWidget(m_referenceBox, 1, 0);
-    known->addWidget(m_reference, 1, 1);
+    known->addWidget(m_referenceBox, 3, 0);
+    known->addWidget(m_reference, 3, 1);
     connect(m_referenceBox, &QCheckBox::toggled, m_reference, &QWidget::setEnabled);
     connect(m_referenceBox, &QCheckBox::toggled, this, &EdrMonteCarloPanel::showSummary);
     connect(m_reference, &QDoubleSpinBox::valueChanged, this, &EdrMonteCarloPanel::showSummary);

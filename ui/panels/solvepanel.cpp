@@ -65,7 +65,12 @@ SolvePanel::SolvePanel(CaseDocument* doc, QWidget* parent) : QWidget(parent), m_
     setObjectName(QStringLiteral("SolvePanel"));
     auto* layout = new QVBoxLayout(this);
     auto* form = new QFormLayout;
+    // Long labels go above their field, and the mode list does not size the dock by its
+    // longest entry, so that the panel fits a laptop's screen beside the others.
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     m_mode = new QComboBox(this);
+    m_mode->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_mode->setMinimumContentsLength(16);
     m_mode->addItem(tr("Impact speed from the throw distance s_p"));
     m_mode->addItem(tr("Impact speed from the rest separation d"));
     m_mode->addItem(tr("Point of impact from an EDR speed"));
