@@ -374,6 +374,10 @@
         <translation>Typ-I-Formeln beschreiben die Streuung von Versuchsreihen, nicht diesen Fall: nur zur Kontrolle des Han-Brach-Ergebnisses (Typ II) verwenden</translation>
     </message>
     <message>
+        <source>{formula} is left out: it needs a throw distance of at least fp h = {reach}, and s_p is {sp}</source>
+        <translation>{formula} entfällt: die Formel braucht eine Wurfweite von mindestens fp h = {reach}, und s_p ist {sp}</translation>
+    </message>
+    <message>
         <location line="+1"/>
         <source>Searle&apos;s mu is taken as the pedestrian drag factor fp; H = -h (the CG falls from the launch height h to the road)</source>
         <translation>Searles mu wird als Verzögerungsbeiwert fp des Fußgängers genommen; H = -h (der Schwerpunkt fällt von der Abwurfhöhe h auf die Fahrbahn)</translation>

@@ -404,6 +404,10 @@
         <translation>las fórmulas de tipo I describen la dispersión de series de ensayos, no este caso: úselas como comprobación del resultado de Han-Brach (tipo II)</translation>
     </message>
     <message>
+        <source>{formula} is left out: it needs a throw distance of at least fp h = {reach}, and s_p is {sp}</source>
+        <translation>{formula} se omite: la fórmula necesita una distancia de proyección de al menos fp h = {reach}, y s_p es {sp}</translation>
+    </message>
+    <message>
         <location filename="../core/diagnostics/catalogue.cpp" line="88"/>
         <source>Searle&apos;s mu is taken as the pedestrian drag factor fp; H = -h (the CG falls from the launch height h to the road)</source>
         <translation>el mu de Searle se toma como factor de arrastre del peatón fp; H = -h (el centro de gravedad cae desde la altura de lanzamiento h hasta la calzada)</translation>

@@ -88,6 +88,7 @@ const std::vector<DiagnosticTemplate>& diagnosticCatalogue()
 
         // Pedestrian: Type I checks, impact point, skid, uncertainty (pedestrian/analysis.h).
         {"pedestrian.typeone.scatter", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "Type I formulas describe the scatter of test populations, not this case: use them as a check of the Han-Brach (Type II) result")},
+        {"pedestrian.typeone.undefined", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "{formula} is left out: it needs a throw distance of at least fp h = {reach}, and s_p is {sp}")},
         {"pedestrian.typeone.searle_mu", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "Searle's mu is taken as the pedestrian drag factor fp; H = -h (the CG falls from the launch height h to the road)")},
         {"pedestrian.impact_point.positions", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "positions along the road from the case's reference, in the direction of travel: impact = pedestrian rest - s_p, vehicle rest = impact + s_c")},
         {"pedestrian.impact_point.momentum", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "dv_momentum = vc0 mp / (m + mp): the vehicle's speed change when the pedestrian takes up its speed (m: vehicle with occupants)")},

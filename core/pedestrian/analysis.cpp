@@ -466,7 +466,9 @@ void typeOneStage(const PedestrianCase& pc, PedestrianAnalysis& a)
         sp = a.outputs->sp;
         t.source = PedestrianTypeOneStage::Source::Model;
     }
-    if (!sp || !std::isfinite(*sp))
+    // A negative throw distance has no Type I speed: the measured value's own check
+    // (pedestrian/rules.h) has already refused it, so the stage is left out, not NaN.
+    if (!sp || !std::isfinite(*sp) || *sp < 0.0)
         return;
     const PedestrianSolveResult* solved =
         a.solve && a.solve->result &&
@@ -485,6 +487,20 @@ void typeOneStage(const PedestrianCase& pc, PedestrianAnalysis& a)
     t.checks = typeOneChecks(t.sp, t.parameters);
     t.notes = {note("pedestrian.typeone.scatter", "/pedestrian"),
                note("pedestrian.typeone.searle_mu", "/pedestrian/inputs/fp")};
+    // A formula outside its domain (Searle 1993 below s_p = mu h) is left out with a note,
+    // never written as NaN (docs/pedestrian-throw.md, Type I checks).
+    for (auto it = t.checks.begin(); it != t.checks.end();) {
+        if (std::isfinite(it->speed)) {
+            ++it;
+            continue;
+        }
+        t.notes.push_back(
+            note("pedestrian.typeone.undefined", "/pedestrian/typeI/checks/" + it->key,
+                 {DiagnosticArg::textArg("formula", it->label),
+                  DiagnosticArg::quantity("sp", t.sp, Dimension::Length),
+                  DiagnosticArg::quantity("reach", -in.fp * t.parameters.H, Dimension::Length)}));
+        it = t.checks.erase(it);
+    }
     a.typeOne = std::move(t);
 }
 

@@ -340,6 +340,10 @@ void TestCaseAnalysis::checkRefusesWhatRunRefuses()
         if (!line.isEmpty())
             QVERIFY2(run.err.contains(line), line.constData());
     QVERIFY(run.out.startsWith('{')); // the other analyses are still computed
+    // A refused input stops the results that depend on it: none reaches the output's
+    // non-finite guard (core/output/finiteguard).
+    QVERIFY2(!run.err.contains("internal error"), run.err.constData());
+    QVERIFY2(!run.out.contains("internal_errors"), run.out.constData());
 }
 
 QTEST_GUILESS_MAIN(TestCaseAnalysis)
