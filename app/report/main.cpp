@@ -18,7 +18,6 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QPageSize>
-#include <QTemporaryDir>
 
 #include <cstdlib>
 #include <filesystem>
@@ -77,25 +76,16 @@ ReportArguments parseReportArguments(const std::vector<std::string>& args)
     return a;
 }
 
-// Renders the PDF into a private temporary folder, then writes it to the output as the
+// Renders the PDF in memory, then writes it to the output as the
 // command line writes every file (units/atomicfile.h: the whole new file or the old one), or
 // to stdout for "-o -". Throws core::FileWriteError; false with `error` when Qt cannot render.
 bool writeReport(trajecta::ui::ReportWriter& writer, const std::string& output, QString* error)
 {
-    QTemporaryDir dir;
-    if (!dir.isValid()) {
-        *error = QStringLiteral("cannot create a temporary folder: ") + dir.errorString();
+    QByteArray pdf;
+    if (!writer.renderPdf(&pdf)) {
+        *error = QStringLiteral("the PDF could not be started");
         return false;
     }
-    const QString rendered = dir.filePath(QStringLiteral("report.pdf"));
-    if (!writer.writePdf(rendered, error))
-        return false;
-    QFile f(rendered);
-    if (!f.open(QIODevice::ReadOnly)) {
-        *error = rendered + QStringLiteral(": ") + f.errorString();
-        return false;
-    }
-    const QByteArray pdf = f.readAll();
     const std::string_view bytes(pdf.constData(), static_cast<std::size_t>(pdf.size()));
     if (output == "-")
         core::writeAll(STDOUT_FILENO, bytes, "standard output");

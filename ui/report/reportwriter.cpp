@@ -284,11 +284,8 @@ int ReportWriter::render(QPagedPaintDevice* device)
     return l.pages();
 }
 
-bool ReportWriter::writePdf(const QString& path, QString* error)
+bool ReportWriter::renderPdf(QByteArray* out)
 {
-    // The PDF is made in memory and then replaces `path` in one step (filesafety), so a full
-    // disk or a crash leaves the previous report as it was. QSaveFile alone is not enough:
-    // Qt 6.4 commits a truncated file after a short buffered write.
     QByteArray bytes;
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
@@ -310,7 +307,18 @@ bool ReportWriter::writePdf(const QString& path, QString* error)
         pages = render(&pdf);
     }
     buffer.close();
-    if (pages == 0) {
+    if (pages == 0)
+        return false;
+    *out = std::move(bytes);
+    return true;
+}
+
+bool ReportWriter::writePdf(const QString& path, QString* error)
+{
+    // The PDF is made in memory and then replaces `path` in one step (filesafety), so a full
+    // disk or a crash leaves the previous report as it was.
+    QByteArray bytes;
+    if (!renderPdf(&bytes)) {
         if (error)
             *error = tr("%1: the PDF could not be started").arg(path);
         return false;

@@ -69,10 +69,14 @@ public:
     int render(QPagedPaintDevice* device);
 
     /// Writes the report as a 300 dpi vector PDF/A-1b (every font embedded, XMP metadata
-    /// with the title, the investigator as author and the case file's SHA-256). The file is
-    /// written under a temporary name and renamed, so that a failure leaves nothing behind.
+    /// with the title, the investigator as author and the case file's SHA-256). The PDF is
+    /// made in memory and replaces `path` atomically (document/filesafety.h), so that a
+    /// failure leaves the previous file as it was.
     /// `error` gets the reason.
     bool writePdf(const QString& path, QString* error);
+    /// The PDF in memory (for a caller with its own writer, such as trajecta-report); false
+    /// when Qt cannot start it.
+    bool renderPdf(QByteArray* pdf);
 
     /// SHA-256 (hex) of the case text the appendix shows (the case file's bytes).
     QString caseHash() const;
