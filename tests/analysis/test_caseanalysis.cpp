@@ -95,6 +95,7 @@ private slots:
     void fitAndSolveAreTyped();
     void everyCodeIsInTheCatalogue();
     void movedChecksAppearInRun();
+    void typeOneOutsideItsDomainIsANote();
     void checkRefusesWhatRunRefuses_data();
     void checkRefusesWhatRunRefuses();
 };
@@ -275,6 +276,41 @@ void TestCaseAnalysis::movedChecksAppearInRun()
     const auto v = runCli({"run", example("rider-vault-2017.trajecta.json"), "--samples", "200"});
     QVERIFY(
         anyContains(json::parse(v.out.toStdString())["pedestrian"]["notes"], "no validation data"));
+}
+
+void TestCaseAnalysis::typeOneOutsideItsDomainIsANote()
+{
+    // s_p = 0.1 ft is shorter than fp h (about 1.9 ft for S8): Searle 1993 has no speed
+    // there. Both of its checks are left out with a note; the others stay.
+    json d = exampleJson("arc-csi-2017-s8.trajecta.json");
+    d["pedestrian"]["measured"]["sp"] = "0.1 ft";
+    const CaseAnalysis a = analyseCase(caseOf(d), fewSamples());
+    QVERIFY(a.pedestrian && a.pedestrian->typeOne);
+    const auto& checks = a.pedestrian->typeOne->checks;
+    QVERIFY(!checks.empty());
+    for (const auto& c : checks) {
+        QVERIFY2(std::isfinite(c.speed), c.key.c_str());
+        QVERIFY2(c.key.rfind("searle1993", 0) != 0, c.key.c_str());
+    }
+    int notes = 0;
+    for (const Diagnostic& n : a.pedestrian->typeOne->notes)
+        if (n.code == "pedestrian.typeone.undefined") {
+            ++notes;
+            QCOMPARE(n.severity, Severity::Note);
+            QVERIFY(n.location.rfind("/pedestrian/typeI/checks/searle1993", 0) == 0);
+        }
+    QCOMPARE(notes, 2);
+    // Through the command line: exit 0, no internal error, no non-finite value.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("short.trajecta.json");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(QByteArray::fromStdString(d.dump()));
+    f.close();
+    const auto run = runCli({"run", path, "--samples", "200"});
+    QCOMPARE(run.exitCode, 0);
+    QVERIFY2(!run.err.contains("internal error"), run.err.constData());
+    QVERIFY(run.out.contains("is left out: it needs a throw distance of at least fp h"));
 }
 
 void TestCaseAnalysis::checkRefusesWhatRunRefuses_data()
