@@ -1162,6 +1162,14 @@
         <source>The model cannot be evaluated: %1</source>
         <translation>Das Modell lässt sich nicht auswerten: %1</translation>
     </message>
+    <message>
+        <source>Wood min / max</source>
+        <translation>Wood min. / max.</translation>
+    </message>
+    <message>
+        <source>Searle min / max</source>
+        <translation>Searle min. / max.</translation>
+    </message>
 </context>
 <context>
     <name>trajecta::render::TimePlotFigure</name>

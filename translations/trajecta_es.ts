@@ -1162,6 +1162,14 @@
         <source>The model cannot be evaluated: %1</source>
         <translation>El modelo no se puede evaluar: %1</translation>
     </message>
+    <message>
+        <source>Wood min / max</source>
+        <translation>Wood mín. / máx.</translation>
+    </message>
+    <message>
+        <source>Searle min / max</source>
+        <translation>Searle mín. / máx.</translation>
+    </message>
 </context>
 <context>
     <name>trajecta::render::TimePlotFigure</name>
