@@ -3,6 +3,8 @@
 
 #include "edr/pulse.h"
 
+#include "edr/rules.h"
+
 #include "units/regularfile.h"
 #include "units/units.h"
 
@@ -80,6 +82,22 @@ EdrPulse::EdrPulse(std::vector<EdrPulseSample> samples) : m_samples(std::move(sa
 {
     if (m_samples.empty())
         throw EdrPulseError("the pulse table has no samples");
+    // Every reading against the rule table's delta-V limits, so that a value no recorder can
+    // print (1.8e308 mph) is refused with its sample, not overflowed in the correction.
+    const EdrInputRule& rule = edrInputRule(EdrInput::DeltaV);
+    for (size_t i = 0; i < m_samples.size(); ++i) {
+        const EdrPulseSample& s = m_samples[i];
+        if (!edrInputRule(EdrInput::PulseTime).physical.contains(s.time))
+            throw EdrPulseError("sample " + std::to_string(i + 1) + ": the time " +
+                                formatQuantityExact(s.time, "ms") + " is out of range; " +
+                                edrInputRule(EdrInput::PulseTime).outside);
+        for (const auto& [value, axis] :
+             {std::pair{s.longitudinal, "longitudinal"}, std::pair{s.lateral, "lateral"}})
+            if (!rule.physical.contains(value))
+                throw EdrPulseError("sample " + std::to_string(i + 1) + ": the " + axis +
+                                    " delta-V " + formatQuantityExact(value, "mph") +
+                                    " is out of range; " + rule.outside);
+    }
     for (size_t i = 1; i < m_samples.size(); ++i)
         if (!(m_samples[i].time > m_samples[i - 1].time))
             throw EdrPulseError("pulse times must increase (sample " + std::to_string(i + 1) +

@@ -43,8 +43,9 @@ enum class EdrInput {
     Samples,             ///< montecarlo/samples
     Seed,                ///< montecarlo/seed
     Bins,                ///< montecarlo/bins
+    PulseTime,           ///< a time of a pulse table (recorders/N/pulse/time or its file)
 };
-inline constexpr std::size_t kEdrInputCount = 21;
+inline constexpr std::size_t kEdrInputCount = 22;
 
 /// One input's rule.
 struct EdrInputRule {
