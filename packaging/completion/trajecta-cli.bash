@@ -3,12 +3,16 @@
 #
 # Bash completion for trajecta-cli, installed as
 # /usr/share/bash-completion/completions/trajecta-cli (loaded on demand by bash-completion).
-# The commands and options follow `trajecta-cli --help`; the package test
+# The commands and options follow `trajecta-cli --help`; tests/packaging/test_completion.sh
+# checks that every command and option of the help is offered, and the package test
 # (tests/packaging/test_package.sh) runs every command and preset offered here.
+
+# The commands, in the order `trajecta-cli --help` lists them.
+_trajecta_cli_commands="run map check report exercise help"
 
 _trajecta_cli()
 {
-    local cur prev command i
+    local cur prev command subcommand i
     COMPREPLY=()
     cur="${COMP_WORDS[COMP_CWORD]}"
     prev="${COMP_WORDS[COMP_CWORD - 1]}"
@@ -16,17 +20,31 @@ _trajecta_cli()
     # The command is the first word after the program name.
     command=""
     for ((i = 1; i < COMP_CWORD; i++)); do
-        case "${COMP_WORDS[i]}" in
-        run | check | map | report)
+        if [[ " $_trajecta_cli_commands " == *" ${COMP_WORDS[i]} "* ]]; then
             command="${COMP_WORDS[i]}"
             break
-            ;;
-        esac
+        fi
     done
 
     if [[ -z "$command" ]]; then
-        mapfile -t COMPREPLY < <(compgen -W "run check map report --help --version" -- "$cur")
+        mapfile -t COMPREPLY < <(compgen -W "$_trajecta_cli_commands --help --version" -- "$cur")
         return
+    fi
+
+    # help COMMAND: the commands, once.
+    if [[ "$command" == help ]]; then
+        ((COMP_CWORD == i + 1)) &&
+            mapfile -t COMPREPLY < <(compgen -W "${_trajecta_cli_commands% help}" -- "$cur")
+        return
+    fi
+
+    # exercise show|grade|strip FILE.
+    if [[ "$command" == exercise ]]; then
+        subcommand="${COMP_WORDS[i + 1]}"
+        if ((COMP_CWORD == i + 1)); then
+            mapfile -t COMPREPLY < <(compgen -W "show grade strip --help" -- "$cur")
+            return
+        fi
     fi
 
     # Option values.
@@ -51,12 +69,19 @@ _trajecta_cli()
     -o | --output)
         local ext=csv
         [[ "$command" == report ]] && ext=pdf
+        [[ "$command" == run ]] && ext=json
+        [[ "$command" == exercise ]] && ext=trajecta.json
         mapfile -t COMPREPLY < <(compgen -f -X "!*.$ext" -- "$cur"; compgen -d -- "$cur")
         compopt -o filenames 2>/dev/null
         return
         ;;
-    --samples | --seed | --nx | --ny | --recorder)
-        # A number or a recorder name of the case: nothing to offer.
+    --class)
+        mapfile -t COMPREPLY < <(compgen -f -X "!*.csv" -- "$cur"; compgen -d -- "$cur")
+        compopt -o filenames 2>/dev/null
+        return
+        ;;
+    --samples | --seed | --threads | --nx | --ny | --recorder | --answer)
+        # A number, a recorder name of the case or an answer: nothing to offer.
         return
         ;;
     esac
@@ -64,16 +89,23 @@ _trajecta_cli()
     if [[ "$cur" == -* ]]; then
         local options
         case "$command" in
-        run) options="--units --samples --seed" ;;
-        check) options="" ;;
-        map) options="-o --recorder --preset --nx --ny --modification --corrections --units" ;;
-        report) options="-o --units --samples --seed --paper" ;;
+        run) options="-o --units --samples --seed --threads --help" ;;
+        check) options="--help" ;;
+        map) options="-o --recorder --preset --nx --ny --modification --corrections --units --help" ;;
+        report) options="-o --units --samples --seed --threads --paper --help" ;;
+        exercise)
+            case "$subcommand" in
+            show) options="--units" ;;
+            grade) options="--answer --class --units --samples --seed" ;;
+            strip) options="-o --no-requests" ;;
+            esac
+            ;;
         esac
         mapfile -t COMPREPLY < <(compgen -W "$options" -- "$cur")
         return
     fi
 
-    # The case file.
+    # The case (or exercise) file.
     mapfile -t COMPREPLY < <(compgen -f -X "!*.trajecta.json" -- "$cur"; compgen -d -- "$cur")
     compopt -o filenames 2>/dev/null
 }

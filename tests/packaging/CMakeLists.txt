@@ -12,3 +12,8 @@ set_tests_properties(test_package PROPERTIES
   SKIP_RETURN_CODE 77
   ENVIRONMENT "LC_ALL=C.UTF-8"
   TIMEOUT 900)
+
+# The bash completion against trajecta-cli's own help (no package needed).
+add_test(NAME test_completion
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_completion.sh"
+          "${PROJECT_SOURCE_DIR}/packaging/completion/trajecta-cli.bash" $<TARGET_FILE:trajecta-cli>)

@@ -175,7 +175,7 @@ complete_words() {
              _trajecta_cli; printf "%s\n" "${COMPREPLY[@]}"' _ "$completion" "$@"
 }
 commands="$(complete_words trajecta-cli '' | tr '\n' ' ')"
-[[ "$commands" == "run check map report --help --version " ]] ||
+[[ "$commands" == "run map check report exercise help --help --version " ]] ||
     fail "completion offers the commands '$commands'"
 case="$examples/iptm2018-test3.trajecta.json"
 for preset in $(complete_words trajecta-cli map "$case" --preset ''); do
