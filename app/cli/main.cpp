@@ -10,6 +10,7 @@
 #include "analysis/caseanalysis.h"
 #include "arguments.h"
 #include "casefile/casefile.h"
+#include "exercise/exercise.h"
 #include "exercisecommand.h"
 #include "output/caserunner.h"
 #include "output/diagnostictext.h"
@@ -203,7 +204,7 @@ MapArguments parseMapArguments(const std::vector<std::string>& args)
 
 int mapCommand(const MapArguments& a)
 {
-    const core::Case c = core::readCaseFile(a.casePath);
+    const core::Case c = core::readCaseOrExerciseFile(a.casePath);
     if (!c.edr) {
         std::cerr << a.casePath << ": /edr: missing; a map needs an EDR analysis\n";
         return core::kExitBadInput;
@@ -224,7 +225,7 @@ int mapCommand(const MapArguments& a)
 
 int runCommand(const Arguments& a)
 {
-    const core::Case c = core::readCaseFile(a.casePath);
+    const core::Case c = core::readCaseOrExerciseFile(a.casePath);
     if (!a.output.empty() && a.output != "-")
         core::checkWritableFolder(a.output);
     const core::RunResult r = core::runCase(c, a.options);
@@ -238,7 +239,7 @@ int runCommand(const Arguments& a)
 
 int checkCommand(const Arguments& a)
 {
-    const core::Case c = core::readCaseFile(a.casePath);
+    const core::Case c = core::readCaseOrExerciseFile(a.casePath);
     // The file is good; the analyses must also be computable: the same forward stage that
     // `run` starts with (inputs, evidence, fit and solve requests), without the fit, the
     // solve or the Monte Carlo.

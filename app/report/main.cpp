@@ -9,6 +9,7 @@
 #include "analysis/caseanalysis.h"
 #include "arguments.h"
 #include "casefile/casefile.h"
+#include "exercise/exercise.h"
 #include "output/caserunner.h"
 #include "report/reportwriter.h"
 #include "units/atomicfile.h"
@@ -103,7 +104,7 @@ int reportCommand(const char* argv0, const std::vector<std::string>& args)
         a = parseReportArguments(args);
         // Read the file before Qt starts: a bad file costs nothing and writes nothing; nor
         // does an output folder that cannot be written.
-        c = core::readCaseFile(a.casePath);
+        c = core::readCaseOrExerciseFile(a.casePath);
         if (a.output != "-")
             core::checkWritableFolder(a.output);
     } catch (const UsageError& e) {

@@ -27,8 +27,8 @@ using nlohmann::ordered_json;
 
 namespace {
 
-const std::vector<std::string> kTopKeys{"trajecta", "title", "notes",      "investigator",
-                                        "date",     "units", "pedestrian", "edr"};
+const std::vector<std::string> kTopKeys{"trajecta", "title",      "notes", "investigator", "date",
+                                        "units",    "pedestrian", "edr",   "exercise"};
 const std::vector<std::string> kPedestrianKeys{"impact", "inputs", "measured",    "fit",
                                                "solve",  "skid",   "impact_point"};
 const std::vector<std::string> kImpactPointKeys{"rest_position", "recorded_dv"};
@@ -399,6 +399,10 @@ Case readDocument(JsonReader& r, const json& doc, const std::filesystem::path& b
         c.pedestrian = readPedestrian(r, doc.at("pedestrian"), "/pedestrian");
     if (doc.contains("edr") && r.expectObject(doc.at("edr"), "/edr"))
         c.edr = readEdrCase(r, doc.at("edr"), "/edr", baseDir);
+    // The block's content is checked by the exercise module (core/exercise), which knows
+    // its keys; the case keeps its text (readCase).
+    if (doc.contains("exercise"))
+        r.expectObject(doc.at("exercise"), "/exercise");
     return c;
 }
 
@@ -558,6 +562,7 @@ ordered_json pedestrianToJson(const PedestrianCase& pc)
 
 namespace {
 std::map<std::string, bool> readLayout(const std::string& text);
+std::string topLevelObjectText(const std::string& text, const std::string& key);
 } // namespace
 
 Case readCase(const std::string& text, const std::string& fileName,
@@ -574,6 +579,8 @@ Case readCase(const std::string& text, const std::string& fileName,
     r.throwIfProblems();
     c.baseDir = baseDir;
     c.layout = readLayout(text);
+    if (doc.is_object() && doc.contains("exercise"))
+        c.exercise = topLevelObjectText(text, "exercise");
     return c;
 }
 
@@ -727,6 +734,57 @@ std::map<std::string, bool> readLayout(const std::string& text)
     return layout;
 }
 
+/// The index after the string that opens at text[i] (a '"'), its escapes skipped.
+std::size_t afterString(const std::string& text, std::size_t i)
+{
+    for (++i; i < text.size() && text[i] != '"'; ++i)
+        if (text[i] == '\\')
+            ++i;
+    return i + 1;
+}
+
+/// The text of the object that is top-level member `key` of JSON `text` (valid: it has been
+/// parsed, and has no duplicate keys), exactly as written; "" when there is none.
+std::string topLevelObjectText(const std::string& text, const std::string& key)
+{
+    int depth = 0;
+    bool keyNext = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char ch = text[i];
+        if (ch == '"') {
+            const std::size_t end = afterString(text, i);
+            if (depth == 1 && keyNext) {
+                keyNext = false;
+                std::size_t v = text.find(':', end);
+                v = v == std::string::npos ? v : text.find_first_not_of(" \t\r\n", v + 1);
+                // Compared raw: the key the format names has no escapes.
+                if (v != std::string::npos && text[v] == '{' &&
+                    text.compare(i + 1, end - i - 2, key) == 0) {
+                    int inner = 0;
+                    for (std::size_t j = v; j < text.size(); ++j) {
+                        if (text[j] == '"')
+                            j = afterString(text, j) - 1;
+                        else if (text[j] == '{' || text[j] == '[')
+                            ++inner;
+                        else if ((text[j] == '}' || text[j] == ']') && --inner == 0)
+                            return text.substr(v, j - v + 1);
+                    }
+                    return {};
+                }
+            }
+            i = end - 1;
+        } else if (ch == '{' || ch == '[') {
+            ++depth;
+            keyNext = depth == 1;
+        } else if (ch == '}' || ch == ']') {
+            --depth;
+        } else if (ch == ',' && depth == 1) {
+            keyNext = true;
+        }
+    }
+    return {};
+}
+
 } // namespace
 
 ordered_json caseToOrderedJson(const Case& c)
@@ -758,6 +816,13 @@ std::string writeCase(const Case& c)
 {
     std::string out;
     writeLaidOut(caseToOrderedJson(c), "", 0, c.layout, out);
+    if (!c.exercise.empty()) {
+        // The last member, as read: the top-level object ends in "\n}" (one member a line)
+        // or in "}" (the whole file on one line).
+        const bool lines = out.size() >= 2 && out.compare(out.size() - 2, 2, "\n}") == 0;
+        out.insert(out.size() - (lines ? 2 : 1),
+                   std::string(lines ? ",\n  " : ", ") + "\"exercise\": " + c.exercise);
+    }
     return out + "\n";
 }
 

@@ -42,6 +42,13 @@ struct Case {
     /// Read from the file's text, so that a save keeps the user's compact layout; a
     /// container the file did not have follows the writer's rule (writeCase).
     std::map<std::string, bool> layout;
+    /// The `exercise` block of a training exercise (docs/exercises.md), as JSON text byte
+    /// for byte as the file has it, or empty. The case reader checks only that it is an
+    /// object: its content is the exercise module's (core/exercise, readCaseOrExercise),
+    /// which `run`, `check` and the desktop application read a file through. writeCase
+    /// writes it back unchanged, after the case's own keys, so that a trainer's save keeps
+    /// the block with the trainer's wording and layout.
+    std::string exercise;
 };
 
 /// Parses case JSON text. `fileName` is used in messages. Throws CaseFileError listing
@@ -56,7 +63,8 @@ Case readCaseFile(const std::filesystem::path& path);
 std::vector<CaseProblem> checkCase(const std::string& text, const std::string& fileName,
                                    const std::filesystem::path& baseDir = {});
 
-/// The case as JSON (user's units and text kept where values are unchanged).
+/// The case as JSON (user's units and text kept where values are unchanged), without the
+/// exercise block (Case::exercise, which only writeCase writes).
 nlohmann::json caseToJson(const Case& c);
 /// The same document with keys in the format's order (trajecta, title, ..., pedestrian,
 /// edr; inputs in the model's symbol order), as writeCase prints it.
@@ -66,7 +74,7 @@ nlohmann::ordered_json caseToOrderedJson(const Case& c);
 /// one goes on one line when it holds only numbers and strings and fits in 80 columns, else
 /// one member a line, indented by two spaces. A value that changed is written with the
 /// decimals it was entered with, or six significant digits when that keeps more: never the
-/// 17 digits of a unit conversion.
+/// 17 digits of a unit conversion. An exercise block (Case::exercise) follows as it was read.
 std::string writeCase(const Case& c);
 /// Writes atomically (temporary file, then rename), so a failed save loses nothing.
 void writeCaseFile(const Case& c, const std::filesystem::path& path);

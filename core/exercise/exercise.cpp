@@ -447,10 +447,17 @@ void inlinePulses(Case& c)
     }
 }
 
-void removeKeys(ordered_json& task, std::initializer_list<const char*> keys)
+/// The block of a student's copy: marked stripped, no truths, no explanations.
+ordered_json strippedBlock(ordered_json block)
 {
-    for (const char* k : keys)
-        task.erase(k);
+    block["stripped"] = true;
+    if (block.contains("tasks") && block["tasks"].is_array())
+        for (auto& t : block["tasks"])
+            if (t.is_object()) {
+                t.erase("truth");
+                t.erase("explanation");
+            }
+    return block;
 }
 
 } // namespace
@@ -515,33 +522,20 @@ bool hasExerciseBlock(const std::string& text)
 Exercise readExercise(const std::string& text, const std::string& fileName,
                       const std::filesystem::path& baseDir)
 {
-    const LimitedJson parsed = parseLimitedJson(text, fileName);
-    json doc = parsed.document;
-    if (!doc.is_object() || !doc.contains("exercise"))
+    // The case part is read by the case reader itself, so that an exercise is a case with
+    // every check of a case (and its layout and block text); the block is checked against it.
+    Exercise e;
+    e.c = readCase(text, fileName, baseDir);
+    if (e.c.exercise.empty())
         throw CaseFileError(fileName, {{"/exercise", "missing; expected an exercise block "
                                                      "(docs/exercises.md)"}});
-    const json block = doc.at("exercise");
-    doc.erase("exercise");
-    // The case part is read by the case reader itself, so that an exercise is a case with
-    // every check of a case; the exercise block is checked against it.
-    std::vector<CaseProblem> problems = parsed.duplicateKeys;
-    Exercise e;
-    try {
-        e.c = readCase(doc.dump(), fileName, baseDir);
-    } catch (const CaseFileError& err) {
-        problems.insert(problems.end(), err.problems().begin(), err.problems().end());
-        throw CaseFileError(fileName, problems);
-    }
-    JsonReader r(fileName);
-    for (const auto& p : problems)
-        r.problem(p.pointer, p.message);
-    e.spec = readSpec(r, block, e.c);
-    r.throwIfProblems();
     // nlohmann::json sorts keys; the block is kept in the trainer's order (the text already
-    // passed the limits above).
-    const ordered_json ordered = ordered_json::parse(text, nullptr, false);
-    e.spec.block = ordered.is_object() && ordered.contains("exercise") ? ordered.at("exercise")
-                                                                       : ordered_json(block);
+    // passed the case reader's limits).
+    const ordered_json block = ordered_json::parse(e.c.exercise, nullptr, false);
+    JsonReader r(fileName);
+    e.spec = readSpec(r, json(block), e.c);
+    r.throwIfProblems();
+    e.spec.block = block;
     return e;
 }
 
@@ -558,11 +552,66 @@ Exercise readExerciseFile(const std::filesystem::path& path)
     return readExercise(text, path.string(), path.parent_path());
 }
 
+Case readCaseOrExercise(const std::string& text, const std::string& fileName,
+                        const std::filesystem::path& baseDir)
+{
+    Case c = readCase(text, fileName, baseDir);
+    if (c.exercise.empty())
+        return c;
+    return readExercise(text, fileName, baseDir).c;
+}
+
+Case readCaseOrExerciseFile(const std::filesystem::path& path)
+{
+    std::string text;
+    try {
+        text = readRegularFile(path, kMaxCaseFileBytes, "case file");
+    } catch (const FileReadError& err) {
+        throw CaseFileError(path.string(), {{"", std::string(err.what()) +
+                                                     "; expected a readable .trajecta.json file"}});
+    }
+    return readCaseOrExercise(text, path.string(), path.parent_path());
+}
+
+std::vector<std::string> studentHiddenInputs(const Case& c)
+{
+    std::vector<std::string> hidden;
+    if (c.exercise.empty() || !c.pedestrian)
+        return hidden;
+    const json block = json::parse(c.exercise, nullptr, false);
+    if (!block.is_object() || !block.contains("hidden") || !block.at("hidden").is_array())
+        return hidden;
+    for (const json& name : block.at("hidden"))
+        if (name.is_string() && !c.pedestrian->inputs.count(name.get<std::string>()))
+            hidden.push_back(name.get<std::string>());
+    return hidden;
+}
+
+bool isStudentCase(const Case& c)
+{
+    if (c.exercise.empty())
+        return false;
+    const json block = json::parse(c.exercise, nullptr, false);
+    return block.is_object() && block.contains("stripped") && block.at("stripped") == true;
+}
+
+std::string exerciseBlockText(const ordered_json& block)
+{
+    std::string text;
+    for (char ch : block.dump(2, ' ', false, ordered_json::error_handler_t::replace)) {
+        text += ch;
+        if (ch == '\n')
+            text += "  ";
+    }
+    return text;
+}
+
 std::string writeExercise(const Exercise& e)
 {
-    ordered_json doc = caseToOrderedJson(e.c);
-    doc["exercise"] = e.spec.block;
-    return doc.dump(2) + "\n";
+    Case c = e.c;
+    if (c.exercise.empty() || ordered_json::parse(c.exercise, nullptr, false) != e.spec.block)
+        c.exercise = exerciseBlockText(e.spec.block);
+    return writeCase(c);
 }
 
 void writeExerciseFile(const Exercise& e, const std::filesystem::path& path)
@@ -663,9 +712,9 @@ ordered_json exerciseBlockJson(const ExerciseSpec& spec)
 
 Exercise makeExercise(const Case& c, const ExerciseSpec& spec)
 {
-    ordered_json doc = caseToOrderedJson(c);
-    doc["exercise"] = exerciseBlockJson(spec);
-    return readExercise(doc.dump(2), c.title.empty() ? "exercise" : c.title, c.baseDir);
+    Case withBlock = c;
+    withBlock.exercise = exerciseBlockText(exerciseBlockJson(spec));
+    return readExercise(writeCase(withBlock), c.title.empty() ? "exercise" : c.title, c.baseDir);
 }
 
 Exercise stripExercise(const Exercise& e, bool keepRequests)
@@ -683,12 +732,7 @@ Exercise stripExercise(const Exercise& e, bool keepRequests)
         t.explanation.clear();
     }
     s.spec.stripped = true;
-    ordered_json& block = s.spec.block;
-    block["stripped"] = true;
-    if (block.contains("tasks") && block["tasks"].is_array())
-        for (auto& t : block["tasks"])
-            if (t.is_object())
-                removeKeys(t, {"truth", "explanation"});
+    s.spec.block = strippedBlock(e.spec.block);
     return s;
 }
 
@@ -698,6 +742,7 @@ Case studentCase(const Exercise& e)
     if (c.pedestrian)
         for (const auto& name : e.spec.hidden)
             c.pedestrian->inputs.erase(name);
+    c.exercise = exerciseBlockText(strippedBlock(e.spec.block));
     return c;
 }
 

@@ -115,7 +115,28 @@ Exercise readExercise(const std::string& text, const std::string& fileName,
                       const std::filesystem::path& baseDir = {});
 Exercise readExerciseFile(const std::filesystem::path& path);
 
-/// The file text: the case as writeCase writes it, then the `exercise` block as written.
+/// Reads a case file that may be an exercise, as `run`, `check` and the desktop application
+/// do: a file with an exercise block is read by readExercise, so that its block gets every
+/// check grading makes (`check` refuses what `exercise grade` would refuse); the case keeps
+/// the block (Case::exercise). A file without one is read by readCase.
+Case readCaseOrExercise(const std::string& text, const std::string& fileName,
+                        const std::filesystem::path& baseDir = {});
+Case readCaseOrExerciseFile(const std::filesystem::path& path);
+
+/// The inputs a student's case does not show: those its exercise block hides that the case
+/// holds no value for (a student's copy, studentCase()), in the block's order. Empty for a
+/// case without an exercise block, and for a trainer's copy, whose values the trainer sees.
+std::vector<std::string> studentHiddenInputs(const Case& c);
+/// True for a student's case: its exercise block is a student's copy's (`stripped`), as
+/// stripExercise() and studentCase() write it.
+bool isStudentCase(const Case& c);
+
+/// An exercise block as the text a Case keeps (Case::exercise): two spaces a level,
+/// indented for the top level of the file.
+std::string exerciseBlockText(const nlohmann::ordered_json& block);
+
+/// The file text: the case as writeCase writes it (its layout kept), then the `exercise`
+/// block: as read (Case::exercise) when spec.block is still that block, else spec.block.
 std::string writeExercise(const Exercise& e);
 /// Writes atomically (temporary file, then rename).
 void writeExerciseFile(const Exercise& e, const std::filesystem::path& path);
@@ -139,7 +160,8 @@ Exercise makeExercise(const Case& c, const ExerciseSpec& spec);
 Exercise stripExercise(const Exercise& e, bool keepRequests = true);
 
 /// The case as the student works it: the hidden inputs removed, so that the fit or the
-/// solve finds them. Grading analyses this case.
+/// solve finds them, and the exercise block of a student's copy (no truths, no
+/// explanations), so that a save or a report of it reveals nothing. Grading analyses it.
 Case studentCase(const Exercise& e);
 
 /// An exercise that cannot be graded, or an answer that cannot be read. `field` names what

@@ -14,11 +14,13 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include <cmath>
+#include <cstring>
 #include <set>
 
 namespace core = trajecta::core;
@@ -83,6 +85,8 @@ private slots:
     void readerNamesProblems();
     void madeInCodeRoundTrip();
     void cliGradesAClass();
+    void runAndCheckReadExercises();
+    void writerKeepsTheBlock();
 };
 
 void TestExercise::galleryCoversEveryTopic()
@@ -482,6 +486,100 @@ void TestExercise::cliGradesAClass()
     QCOMPARE(column.exitCode, 2);
     QVERIFY2(column.err.contains("class.csv:1: column answer 'a00'"), column.err.constData());
     QCOMPARE(runCli({"exercise", "grade", path, "--class", csv, "--answer", "a0=0.6"}).exitCode, 2);
+}
+
+void TestExercise::runAndCheckReadExercises()
+{
+    // A trainer's copy and a student's copy are case files: check and run read them.
+    QTemporaryDir dir;
+    for (const QString& path : galleryFiles()) {
+        const auto r = runCli({"check", path});
+        QVERIFY2(r.exitCode == 0 && r.out.contains("no problems found"),
+                 qPrintable(path + ": " + r.err));
+    }
+    const QString m6 = kGallery + "/m6-throw-distance.trajecta.json";
+    const QString student = dir.filePath("m6-student.trajecta.json");
+    QCOMPARE(runCli({"exercise", "strip", m6, "-o", student}).exitCode, 0);
+    QCOMPARE(runCli({"check", student}).exitCode, 0);
+    // run of the student's copy finds the hidden speed with the solve, as grading does.
+    const core::Exercise e = readGallery(m6);
+    const auto run = runCli({"run", student, "--samples", "200"});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const auto solved = nlohmann::json::parse(run.out.toStdString())["pedestrian"]["solve"]["vc0"];
+    const double found =
+        core::toSI(solved["value"].get<double>(), solved["unit"].get<std::string>());
+    QVERIFY(std::abs(found - core::expectedAnswers(e).at(0)) < 1e-6);
+    const auto closing =
+        runCli({"run", kGallery + "/iptm-closing-speed.trajecta.json", "--samples", "200"});
+    QVERIFY2(closing.exitCode == 0, closing.err.constData());
+
+    // check refuses what grading refuses, naming the block's field.
+    const std::string text = readAll(m6).toStdString();
+    const auto refused = [&](std::string bad, const char* from, const char* to, const char* field) {
+        const std::size_t at = bad.find(from);
+        QVERIFY2(at != std::string::npos, from);
+        bad.replace(at, std::strlen(from), to);
+        const QString path = dir.filePath("bad.trajecta.json");
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(QByteArray::fromStdString(bad));
+        f.close();
+        for (const char* command : {"check", "run"}) {
+            const auto r = runCli({command, path});
+            QCOMPARE(r.exitCode, 2);
+            QVERIFY2(r.err.contains(field), r.err.constData());
+        }
+        QCOMPARE(runCli({"exercise", "grade", path}).exitCode, 2);
+    };
+    refused(text, "\"throw-distance\"", "\"trhow-distance\"", "/exercise/topic");
+    refused(text, "\"tolerance\": {", "\"tolerance\": {\"kind\": 1, ",
+            "/exercise/tasks/0/tolerance");
+    refused(text, "\"hidden\": [", "\"hidden\": [\"mu\", ", "/exercise/hidden/0");
+    refused(text, "\"exercise\": {", "\"exercise\": [], \"extra\": {", "/exercise:");
+    refused(readAll(student).toStdString(), "\"stripped\": true", "\"stripped\": false",
+            "/exercise/hidden/0");
+}
+
+void TestExercise::writerKeepsTheBlock()
+{
+    for (const QString& path : galleryFiles()) {
+        const std::string text = readAll(path).toStdString();
+        const std::size_t at = text.find("\n  \"exercise\": {");
+        QVERIFY(at != std::string::npos);
+        // The block as the file has it, byte for byte (it ends the file).
+        const std::string block = text.substr(at + 3);
+        core::Case c = core::readCaseOrExercise(text, path.toStdString(),
+                                                QFileInfo(path).absolutePath().toStdString());
+        QVERIFY(!c.exercise.empty());
+        QCOMPARE(block.find(c.exercise), std::string("\"exercise\": ").size());
+        // An edit elsewhere keeps it; the file is still the same exercise.
+        c.title += " (edited)";
+        const std::string written = core::writeCase(c);
+        QVERIFY2(written.size() >= block.size() &&
+                     written.compare(written.size() - block.size(), block.size(), block) == 0,
+                 qPrintable(path));
+        const core::Exercise again = core::readExercise(written, "again.trajecta.json", c.baseDir);
+        const core::Exercise original = readGallery(path);
+        QCOMPARE(again.spec.block.dump(), original.spec.block.dump());
+        QCOMPARE(again.c.title, c.title);
+    }
+    // A case on one line keeps its block on that line.
+    const std::string compact =
+        R"({"trajecta": 1, "units": "si", "pedestrian": {"impact": "wrap", "inputs": {}}})";
+    core::Case c = core::readCase(compact, "compact");
+    c.exercise = R"({"brief": "b"})";
+    const std::string written = core::writeCase(c);
+    QVERIFY2(written.find(R"(}, "exercise": {"brief": "b"}})") != std::string::npos,
+             written.c_str());
+    QCOMPARE(core::readCase(written, "again").exercise, c.exercise);
+    // The student's case carries the student's block: no truth, no explanation.
+    const core::Exercise m6 = readGallery(kGallery + "/m6-throw-distance.trajecta.json");
+    const QByteArray student = QByteArray::fromStdString(core::writeCase(core::studentCase(m6)));
+    QVERIFY(!student.contains("\"truth\""));
+    QVERIFY(!student.contains("\"explanation\""));
+    QVERIFY(core::readExercise(student.toStdString(), "student", m6.c.baseDir).spec.stripped);
+    QCOMPARE(core::studentHiddenInputs(core::studentCase(m6)), m6.spec.hidden);
+    QVERIFY(core::studentHiddenInputs(m6.c).empty());
 }
 
 QTEST_GUILESS_MAIN(TestExercise)
