@@ -234,17 +234,27 @@ std::optional<Quantity> JsonReader::quantityValue(const json& value, const std::
     }
 }
 
+const json* JsonReader::memberOf(const json& object, const std::string& ptr, std::string_view key,
+                                 bool required, const std::string& expected)
+{
+    if (object.is_object()) {
+        if (const auto it = object.find(key); it != object.end())
+            return &*it;
+    }
+    if (required)
+        problem(ptr, "missing; expected " + expected);
+    return nullptr;
+}
+
 std::optional<Quantity> JsonReader::quantity(const json& object, const std::string& pointer,
                                              std::string_view key, Dimension dimension,
                                              bool required)
 {
     const std::string ptr = childPointer(pointer, key);
-    if (!object.is_object() || !object.contains(key)) {
-        if (required)
-            problem(ptr, "missing; expected " + example(dimension));
+    const json* member = memberOf(object, ptr, key, required, example(dimension));
+    if (!member)
         return std::nullopt;
-    }
-    return quantityValue(object.at(std::string(key)), ptr, dimension);
+    return quantityValue(*member, ptr, dimension);
 }
 
 std::optional<UncertainQuantity>
@@ -325,24 +335,20 @@ std::optional<UncertainQuantity> JsonReader::uncertain(const json& object,
                                                        bool required)
 {
     const std::string ptr = childPointer(pointer, key);
-    if (!object.is_object() || !object.contains(key)) {
-        if (required)
-            problem(ptr, "missing; expected " + example(dimension));
+    const json* member = memberOf(object, ptr, key, required, example(dimension));
+    if (!member)
         return std::nullopt;
-    }
-    return uncertainValue(object.at(std::string(key)), ptr, dimension);
+    return uncertainValue(*member, ptr, dimension);
 }
 
 std::optional<std::string> JsonReader::string(const json& object, const std::string& pointer,
                                               std::string_view key, bool required)
 {
     const std::string ptr = childPointer(pointer, key);
-    if (!object.is_object() || !object.contains(key)) {
-        if (required)
-            problem(ptr, "missing; expected text");
+    const json* member = memberOf(object, ptr, key, required, "text");
+    if (!member)
         return std::nullopt;
-    }
-    const json& v = object.at(std::string(key));
+    const json& v = *member;
     if (!v.is_string()) {
         problem(ptr, "found " + describe(v) + "; expected text in quotes");
         return std::nullopt;
@@ -353,9 +359,10 @@ std::optional<std::string> JsonReader::string(const json& object, const std::str
 std::optional<bool> JsonReader::boolean(const json& object, const std::string& pointer,
                                         std::string_view key)
 {
-    if (!object.is_object() || !object.contains(key))
+    const json* member = memberOf(object, {}, key, false, {});
+    if (!member)
         return std::nullopt;
-    const json& v = object.at(std::string(key));
+    const json& v = *member;
     if (!v.is_boolean()) {
         problem(childPointer(pointer, key), "found " + describe(v) + "; expected true or false");
         return std::nullopt;
@@ -368,12 +375,10 @@ std::optional<double> JsonReader::number(const json& object, const std::string& 
                                          std::optional<double> min, std::optional<double> max)
 {
     const std::string ptr = childPointer(pointer, key);
-    if (!object.is_object() || !object.contains(key)) {
-        if (required)
-            problem(ptr, "missing; expected a number");
+    const json* member = memberOf(object, ptr, key, required, "a number");
+    if (!member)
         return std::nullopt;
-    }
-    const json& v = object.at(std::string(key));
+    const json& v = *member;
     if (!v.is_number()) {
         problem(ptr, "found " + describe(v) + "; expected a number");
         return std::nullopt;

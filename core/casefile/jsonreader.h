@@ -103,6 +103,12 @@ public:
     interval(const nlohmann::json& value, const std::string& pointer, Dimension dimension);
 
 private:
+    /// `object[key]`, or null when it is absent (a problem "missing; expected <expected>"
+    /// at `ptr` when it is `required`).
+    const nlohmann::json* memberOf(const nlohmann::json& object, const std::string& ptr,
+                                   std::string_view key, bool required,
+                                   const std::string& expected);
+
     std::string m_file;
     std::vector<CaseProblem> m_problems;
 };
