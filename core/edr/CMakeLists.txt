@@ -15,9 +15,15 @@ trajecta_core_library(trajecta_edr
   recorder.h recorder.cpp
   correction.h correction.cpp
   montecarlo.h montecarlo.cpp
+  montecarlobatch.h montecarlobatch.cpp
   map.h map.cpp
   case.h case.cpp
   analysis.h analysis.cpp
   casemap.h casemap.cpp)
+# The Monte Carlo's block loop: sqrt without errno vectorises (montecarlobatch.cpp calls no
+# other libm function, and sqrt stays correctly rounded).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(montecarlobatch.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+endif()
 target_link_libraries(trajecta_edr
   PUBLIC trajecta_units trajecta_diagnostics trajecta_stats Threads::Threads)

@@ -3,6 +3,7 @@
 
 #include "edr/montecarlo.h"
 
+#include "edr/montecarlobatch.h"
 #include "edr/vehicle.h"
 #include "stats/percentile.h"
 #include "stats/random.h"
@@ -46,10 +47,13 @@ struct VehicleSampler {
                                            bool& rejected) const
     {
         m = mass(rng, rejected);
-        if (macInnis)
-            k2 = EdrVehicle::kMacInnisCoefficient * length(rng, rejected) *
-                 wheelbase(rng, rejected) * factor(rng, rejected);
-        else
+        if (macInnis) {
+            // In turn: the operands of one product would be drawn in an unspecified order.
+            const double l = length(rng, rejected);
+            const double wb = wheelbase(rng, rejected);
+            const double f = factor(rng, rejected);
+            k2 = EdrVehicle::kMacInnisCoefficient * l * wb * f;
+        } else
             k2 = inertia(rng, rejected) / m;
         r = {rx(rng, rejected), ry(rng, rejected)};
     }
@@ -183,7 +187,15 @@ struct Kernel {
     Vec2 bestU;        // direction of the best own CG delta-V
     double pdofOrigin; // the best PDOF, the origin of the sampled ones
 
-    Kernel(const EdrMonteCarloInput& in, const EdrMonteCarloResult& best)
+    // The blocked loop (montecarlobatch.h): used when every draw takes a fixed count of
+    // uniforms; `isa` its version.
+    bool blocked = false;
+    std::size_t perSample = 0; // uniforms a sample takes
+    EdrBlockIsa isa = EdrBlockIsa::Baseline;
+    EdrBlockConstants block;
+
+    Kernel(const EdrMonteCarloInput& in, const EdrMonteCarloResult& best,
+           EdrMonteCarloSettings::Loop loop)
         : own(in.ownVehicle == 2 ? 1 : 0), readL(in.readingLongitudinal), readT(in.readingLateral),
           yaw(in.mountingYaw), posX(in.positionX), posY(in.positionY), theta(in.theta2),
           eps(in.restitution), ownV(in.vehicles[own]), otherV(in.vehicles[1 - own]),
@@ -197,6 +209,61 @@ struct Kernel {
         const bool ok = best.bestStatus == EdrStatus::Ok && n > 0.0;
         bestU = ok ? Vec2{dv.x / n, dv.y / n} : Vec2{1.0, 0.0};
         pdofOrigin = ok ? best.bestChain.pdof : 0.0;
+        chooseLoop(loop);
+    }
+
+    // The samplers in the order draw() draws them; null for the corridor's two uniforms.
+    std::vector<const Sampler*> drawOrder() const
+    {
+        std::vector<const Sampler*> order{&readL, &readT};
+        if (sampleCorridor)
+            order.insert(order.end(), {nullptr, nullptr});
+        order.insert(order.end(), {&yaw, &posX, &posY});
+        for (const VehicleSampler* v : {&ownV, &otherV}) {
+            order.push_back(&v->mass);
+            if (v->macInnis)
+                order.insert(order.end(), {&v->length, &v->wheelbase, &v->factor});
+            else
+                order.push_back(&v->inertia);
+            order.insert(order.end(), {&v->rx, &v->ry});
+        }
+        order.insert(order.end(), {&theta, &eps});
+        return order;
+    }
+
+    void chooseLoop(EdrMonteCarloSettings::Loop loop)
+    {
+        using Loop = EdrMonteCarloSettings::Loop;
+        bool fixed = true;
+        for (const Sampler* p : drawOrder())
+            fixed = fixed && (!p || p->fixedDraw());
+        blocked = loop != Loop::Reference && fixed;
+        perSample = 0;
+        for (const Sampler* p : drawOrder())
+            perSample += !p || !p->constant() ? 1 : 0;
+        const bool avx2 = edrBlockAvx2Available();
+        isa = (loop == Loop::Auto || loop == Loop::Avx2) && avx2 ? EdrBlockIsa::Avx2
+                                                                 : EdrBlockIsa::Baseline;
+        block.own = own;
+        block.flip = flip;
+        block.yawVaries = !yaw.constant();
+        block.thetaVaries = !theta.constant();
+        block.cyBest = cyBest;
+        block.syBest = syBest;
+        block.ctBest = ctBest;
+        block.stBest = stBest;
+        block.bestUx = bestU.x;
+        block.bestUy = bestU.y;
+        block.pdofOrigin = pdofOrigin;
+        const auto setCut = [](const std::optional<std::pair<double, double>>& c, bool& on,
+                               double& lo, double& hi) {
+            on = c.has_value();
+            lo = on ? c->first : 0.0;
+            hi = on ? c->second : 0.0;
+        };
+        setCut(cuts.dv1Cg, block.cutDv1, block.dv1Lo, block.dv1Hi);
+        setCut(cuts.dw1, block.cutDw1, block.dw1Lo, block.dw1Hi);
+        setCut(cuts.dw2, block.cutDw2, block.dw2Lo, block.dw2Hi);
     }
 
     // Draws the chain input of one sample (the corridor applied to the reading) and the
@@ -227,6 +294,89 @@ struct Kernel {
         c.restitution = eps(rng, rejected);
         return !rejected;
     }
+    // A block's inputs, the values draw() would give: `u` holds a whole block's uniforms
+    // (n * perSample drawn, the rest finite leftovers) in the stream's order, sample i's
+    // from u[i * perSample], one for each input that varies, in draw order. Whole blocks
+    // (edrDrawColumn), so that the loops vectorise without a remainder.
+    void drawBlock(const double* u, std::size_t n, EdrBlockInputs& in) const
+    {
+        const std::size_t stride = perSample;
+        std::size_t slot = 0;
+        const auto column = [&](const Sampler& p, double* x, double offset = 0.0) {
+            if (p.constant()) {
+                std::fill(x, x + kEdrBlock, p.base() - offset);
+                return;
+            }
+            edrDrawColumn(isa, p.base(), p.width(), offset, u + slot++, stride, x);
+        };
+        column(readL, in.l);
+        column(readT, in.t);
+        if (sampleCorridor) {
+            const double* ui = u + slot;
+            slot += 2;
+            for (std::size_t i = 0; i < n; ++i) {
+                const double l0 = corridor.lower(in.l[i]), l1 = corridor.upper(in.l[i]);
+                const double t0 = corridor.lower(in.t[i]), t1 = corridor.upper(in.t[i]);
+                in.l[i] = l0 + (l1 - l0) * ui[i * stride];
+                in.t[i] = t0 + (t1 - t0) * ui[i * stride + 1];
+            }
+        }
+        column(yaw, in.yawD, yawBest);
+        column(posX, in.rAx);
+        column(posY, in.rAy);
+        double len[kEdrBlock], wb[kEdrBlock], f[kEdrBlock];
+        const auto vehicle = [&](const VehicleSampler& v, double* m, double* k2, double* rx,
+                                 double* ry) {
+            column(v.mass, m);
+            if (v.macInnis) {
+                column(v.length, len);
+                column(v.wheelbase, wb);
+                column(v.factor, f);
+                edrMacInnisColumn(isa, EdrVehicle::kMacInnisCoefficient, len, wb, f, k2);
+            } else {
+                column(v.inertia, len);
+                for (std::size_t i = 0; i < kEdrBlock; ++i)
+                    k2[i] = len[i] / m[i];
+            }
+            column(v.rx, rx);
+            column(v.ry, ry);
+        };
+        vehicle(ownV, in.m, in.k2, in.rx, in.ry);
+        vehicle(otherV, in.mO, in.k2O, in.rxO, in.ryO);
+        column(theta, in.thetaD, thetaBest);
+        column(eps, in.eps);
+    }
+    // Sample i of a block by the reference's own chain (sinCosNear, sampleChain, and
+    // outputs with atan2Near): for the samples the block loop leaves to it. 0 accepted
+    // (v filled), 1 failed, 2 cut.
+    int referenceLane(const EdrBlockInputs& in, std::size_t i, double* v) const
+    {
+        double cy = cyBest, sy = syBest, ct = ctBest, st = stBest;
+        if (!yaw.constant())
+            sinCosNear(in.yawD[i], syBest, cyBest, sy, cy);
+        if (!theta.constant())
+            sinCosNear(in.thetaD[i], stBest, ctBest, st, ct);
+        const double l = in.l[i], t = in.t[i] * flip;
+        EdrChainInput c;
+        c.ownVehicle = own + 1;
+        c.dvA = {cy * l - sy * t, sy * l + cy * t};
+        c.rA = {in.rAx[i], in.rAy[i]};
+        c.m = in.m[i];
+        c.k2 = in.k2[i];
+        c.r = {in.rx[i], in.ry[i]};
+        c.mOther = in.mO[i];
+        c.k2Other = in.k2O[i];
+        c.rOther = {in.rxO[i], in.ryO[i]};
+        c.restitution = in.eps[i];
+        ChainSample r;
+        if (!sampleChain(c, ct, st, own, r))
+            return kEdrFailed;
+        if (!inside(cuts.dv1Cg, r.dv1Norm) || !inside(cuts.dw1, std::abs(r.dw1)) ||
+            !inside(cuts.dw2, std::abs(r.dw2)))
+            return kEdrCut;
+        outputs(r, v);
+        return kEdrAccepted;
+    }
     // The outputs of an accepted sample: the PDOF as an angle from the best one, so that it
     // is continuous across +-180 deg.
     [[gnu::always_inline]] void outputs(const ChainSample& r, double* v) const
@@ -247,11 +397,11 @@ struct ChunkTally {
     std::array<double, kEdrOutputCount> lo, hi;
 };
 
-// Samples [begin, end) from the stream (seed, chunk); `sink(v)` receives the outputs of
-// every accepted sample, in sample order.
+// Samples [begin, end) from the stream (seed, chunk) one by one (the reference);
+// `sink(v)` receives the outputs of every accepted sample, in sample order.
 template <class Sink>
-ChunkTally runChunk(const Kernel& kernel, std::uint64_t seed, std::uint64_t chunk,
-                    std::size_t begin, std::size_t end, Sink& sink)
+ChunkTally runChunkReference(const Kernel& kernel, std::uint64_t seed, std::uint64_t chunk,
+                             std::size_t begin, std::size_t end, Sink& sink)
 {
     // A local copy: the compiler then knows the output stores cannot change it.
     const Kernel k = kernel;
@@ -291,6 +441,69 @@ ChunkTally runChunk(const Kernel& kernel, std::uint64_t seed, std::uint64_t chun
     std::copy(lo, lo + kEdrOutputCount, tally.lo.begin());
     std::copy(hi, hi + kEdrOutputCount, tally.hi.begin());
     return tally;
+}
+
+// The same samples in blocks of kEdrBlock: the block's uniforms in one go, its inputs
+// one array each (drawBlock), the chain over the block (edrChainBlock, vectorised), then
+// the accepted samples to the sink in sample order, the reference redoing the few the
+// block loop leaves to it. The numbers, and so the bits, are the reference's.
+template <class Sink>
+ChunkTally runChunkBlocked(const Kernel& kernel, std::uint64_t seed, std::uint64_t chunk,
+                           std::size_t begin, std::size_t end, Sink& sink)
+{
+    const Kernel k = kernel;
+    RandomStream rng(seed, chunk);
+    // Value-initialised once: the block loop reads whole blocks, past n too.
+    auto in = std::make_unique<EdrBlockInputs>();
+    auto out = std::make_unique<EdrBlockOutputs>();
+    std::vector<double> u(kEdrBlock * k.perSample + 1); // + 1: never empty
+    double lo[kEdrOutputCount], hi[kEdrOutputCount];
+    std::fill(lo, lo + kEdrOutputCount, kHuge);
+    std::fill(hi, hi + kEdrOutputCount, -kHuge);
+    std::size_t failed = 0, cut = 0, accepted = 0;
+    for (std::size_t b = begin; b < end; b += kEdrBlock) {
+        const std::size_t n = std::min(kEdrBlock, end - b);
+        rng.fill(u.data(), n * k.perSample);
+        k.drawBlock(u.data(), n, *in);
+        edrChainBlock(k.isa, k.block, *in, n, *out);
+        for (std::size_t i = 0; i < n; ++i) {
+            double v[kEdrOutputCount];
+            int status = static_cast<int>(out->status[i]);
+            if (status == kEdrReference)
+                status = k.referenceLane(*in, i, v);
+            else
+                for (int j = 0; j < kEdrOutputCount; ++j)
+                    v[j] = out->v[j][i];
+            if (status != kEdrAccepted) {
+                failed += status == kEdrFailed;
+                cut += status == kEdrCut;
+                continue;
+            }
+            for (int j = 0; j < kEdrOutputCount; ++j) {
+                lo[j] = std::min(lo[j], v[j]);
+                hi[j] = std::max(hi[j], v[j]);
+            }
+            sink(v);
+            ++accepted;
+        }
+    }
+    ChunkTally tally;
+    tally.accepted = accepted;
+    tally.failed = failed;
+    tally.cut = cut;
+    std::copy(lo, lo + kEdrOutputCount, tally.lo.begin());
+    std::copy(hi, hi + kEdrOutputCount, tally.hi.begin());
+    return tally;
+}
+
+// Samples [begin, end) of chunk `chunk` by the loop the kernel chose.
+template <class Sink>
+ChunkTally runChunk(const Kernel& kernel, std::uint64_t seed, std::uint64_t chunk,
+                    std::size_t begin, std::size_t end, Sink& sink)
+{
+    if (kernel.blocked)
+        return runChunkBlocked(kernel, seed, chunk, begin, end, sink);
+    return runChunkReference(kernel, seed, chunk, begin, end, sink);
 }
 
 // Writes the accepted samples' outputs compacted from `w` of each column.
@@ -906,7 +1119,9 @@ EdrMonteCarloResult EdrMonteCarlo::run(const EdrMonteCarloInput& in,
     const std::size_t n = checkedSamples(settings.samples);
     result.samples = n;
     result.bestStatus = solveEdrChain(bestChainInput(in), result.bestChain);
-    const Kernel kernel(in, result);
+    const Kernel kernel(in, result, settings.loop);
+    result.blocked = kernel.blocked;
+    m_kept = 0;
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     const unsigned threads = threadCount(settings.threads, chunks);
     if (n > settings.keepLimit) {
@@ -935,7 +1150,14 @@ EdrMonteCarloResult EdrMonteCarlo::run(const EdrMonteCarloInput& in,
     compact(tallies, out);
     startDistributions(result, kernel.own, range);
     summariseAll(result, settings.bins, threads, out);
+    m_kept = result.cancelled ? 0 : result.accepted;
     return result;
+}
+
+std::vector<double> EdrMonteCarlo::keptSamples(EdrOutput o) const
+{
+    const double* x = m_kept ? m_out[int(o)].get() : nullptr;
+    return x ? std::vector<double>(x, x + m_kept) : std::vector<double>();
 }
 
 } // namespace trajecta::core

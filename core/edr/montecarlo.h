@@ -90,6 +90,14 @@ struct EdrMonteCarloSettings {
     /// Above keepLimit: the most samples of a bin gathered for a percentile (the default
     /// kEdrGatherLimit; a test lowers it to make the bins divide again).
     std::size_t gatherLimit = kEdrGatherLimit;
+    /// Which loop draws the samples. Auto: in blocks through the vectorised chain (its AVX2
+    /// version where the processor has AVX2) when every input is a constant or a uniform
+    /// inside its limits, else sample by sample (a normal or a truncated input takes a
+    /// varying count of random numbers). Reference forces sample by sample, Baseline the
+    /// blocks without AVX2, Avx2 the blocks with AVX2 (Baseline without it). Every loop
+    /// gives the same bits: a test holds them to each other sample by sample.
+    enum class Loop { Auto, Reference, Baseline, Avx2 };
+    Loop loop = Loop::Auto;
     /// Called from worker threads with the fraction done; return false to cancel.
     /// Must be thread-safe.
     std::function<bool(double)> progress;
@@ -126,6 +134,9 @@ struct EdrMonteCarloResult {
     /// How many times the samples were drawn: 1 when kept in memory, 2 or more above
     /// keepLimit (the same numbers each time).
     std::size_t passes = 1;
+    /// True when the samples were drawn in blocks through the vectorised chain
+    /// (EdrMonteCarloSettings::loop); the numbers are the same either way.
+    bool blocked = false;
     EdrChainResult bestChain; ///< the chain at the best-estimate inputs
     EdrStatus bestStatus = EdrStatus::Ok;
     std::array<EdrDistribution, kEdrOutputCount> outputs;
@@ -142,12 +153,17 @@ public:
     /// Samples per chunk: fixed, so that results do not depend on the thread count.
     static constexpr std::size_t kChunk = 16384;
 
+    /// The accepted samples' values of one output, in sample order, from the last run when
+    /// it kept them in memory (at most keepLimit samples); empty otherwise.
+    std::vector<double> keptSamples(EdrOutput o) const;
+
 private:
     struct FreeColumn {
         void operator()(double* p) const noexcept;
     };
     std::array<std::unique_ptr<double[], FreeColumn>, kEdrOutputCount> m_out;
     std::size_t m_capacity = 0;
+    std::size_t m_kept = 0; ///< accepted samples of the last run in m_out
 };
 
 /// The chain input at the best estimates of a Monte Carlo input.

@@ -83,6 +83,21 @@ public:
             refill();
         return m_buf[m_pos++];
     }
+    /// The next n uniforms into `out`: the same numbers as n calls of uniform(), copied a
+    /// buffer at a time.
+    void fill(double* out, std::size_t n)
+    {
+        while (n > 0) {
+            if (m_pos == kBuffer)
+                refill();
+            const std::size_t take = n < kBuffer - m_pos ? n : kBuffer - m_pos;
+            for (std::size_t i = 0; i < take; ++i)
+                out[i] = m_buf[m_pos + i];
+            m_pos += take;
+            out += take;
+            n -= take;
+        }
+    }
     /// Uniform on [lo, hi) (lo + (hi - lo) u).
     [[gnu::always_inline]] double uniform(double lo, double hi)
     {

@@ -70,6 +70,14 @@ public:
 
     bool constant() const { return m_mode == Mode::Constant; }
     double best() const { return m_best; }
+    /// True when a draw takes a fixed number of uniforms (none for a constant, one for a
+    /// uniform inside its limits) and is never rejected: the draw is then
+    /// base() + width() * u, which lets a Monte Carlo draw a block of samples at once.
+    bool fixedDraw() const { return m_mode != Mode::Truncated; }
+    /// The constant, or the uniform's lower end.
+    double base() const { return m_base; }
+    /// The uniform's width (hi - lo).
+    double width() const { return m_width; }
 
     /// One draw. Draws outside the limits are redrawn (`redraws` counts them); when
     /// maxRedraws + 1 draws all fall outside, `rejected` is set and the best estimate is

@@ -17,6 +17,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 using namespace trajecta::core;
@@ -133,6 +134,8 @@ private slots:
     void monteCarloFailedCountedNotSummarised();
     void monteCarloRedrawnEqualsKept_data();
     void monteCarloRedrawnEqualsKept();
+    void monteCarloBlocksMatchReference_data();
+    void monteCarloBlocksMatchReference();
 };
 
 void TestEdrCorrection::publishedExample_data()
@@ -903,4 +906,94 @@ void TestEdrCorrection::monteCarloRedrawnEqualsKept()
 }
 
 QTEST_GUILESS_MAIN(TestEdrCorrection)
+void TestEdrCorrection::monteCarloBlocksMatchReference_data()
+{
+    QTest::addColumn<int>("variant");
+    QTest::addColumn<bool>("blocked");
+    QTest::newRow("published ranges") << 0 << true;
+    QTest::newRow("every input varies, far angles, corridor, cuts, vehicle 2") << 1 << true;
+    QTest::newRow("measured inertia, mirrored, vehicle 1") << 2 << true;
+    QTest::newRow("zero reading: every sample fails") << 3 << true;
+    QTest::newRow("a normal input: sample by sample") << 4 << false;
+}
+
+void TestEdrCorrection::monteCarloBlocksMatchReference()
+{
+    // The blocked, vectorised loop (baseline and AVX2) must give the reference's samples bit
+    // for bit, in the same order, with the same counts. Rows 1 and 2 draw angles up to 0.7
+    // rad from their best estimates, beyond the polynomials' 0.35 rad, so that some samples
+    // go back to the reference's libm branch; 20011 samples end in a partial block and
+    // cross a chunk.
+    QFETCH(int, variant);
+    QFETCH(bool, blocked);
+    EdrMonteCarloInput in = publishedRanges({24.19, 5.09}, -90.0, {-7.80, -1.50});
+    const auto widen = [](EdrSampledValue& v, double half) { v = pm(v.best, half); };
+    if (variant == 1 || variant == 2) {
+        widen(in.readingLongitudinal, toSI(2.0, "mph"));
+        widen(in.readingLateral, toSI(2.0, "mph"));
+        widen(in.mountingYaw, toSI(25.0, "deg"));
+        widen(in.theta2, toSI(40.0, "deg"));
+        for (auto& v : in.vehicles) {
+            widen(v.mass, 0.05 * v.mass.best);
+            widen(v.length, toSI(3.0, "in"));
+            widen(v.wheelbase, toSI(2.0, "in"));
+        }
+    }
+    if (variant == 1) {
+        in.ownVehicle = 2;
+        in.sampleCorridor = true;
+        in.cuts.dv1Cg = std::pair{toSI(3.0, "mph"), toSI(60.0, "mph")};
+        in.cuts.dw1 = std::pair{2.0, 50.0};
+        in.cuts.dw2 = std::pair{0.0, 100.0};
+    }
+    if (variant == 2) {
+        in.mirrored = true;
+        for (auto& v : in.vehicles) {
+            const double i =
+                v.mass.best * EdrVehicle::kMacInnisCoefficient * v.length.best * v.wheelbase.best;
+            v.macInnis = false;
+            v.yawInertia = pm(i, 0.1 * i);
+        }
+    }
+    if (variant == 3) {
+        in.readingLongitudinal = EdrSampledValue::constant(0.0);
+        in.readingLateral = EdrSampledValue::constant(0.0);
+    }
+    if (variant == 4)
+        in.restitution = EdrSampledValue::normal(0.15, 0.03);
+    using Loop = EdrMonteCarloSettings::Loop;
+    for (std::uint64_t seed : {1, 7, 2018}) {
+        EdrMonteCarloSettings s;
+        s.samples = 20011;
+        s.seed = seed;
+        s.threads = 2;
+        s.loop = Loop::Reference;
+        EdrMonteCarlo ref;
+        const EdrMonteCarloResult want = ref.run(in, s);
+        QVERIFY(!want.blocked);
+        if (variant == 1)
+            QVERIFY(want.cut > 0 && want.accepted > 0);
+        if (variant == 3)
+            QCOMPARE(want.failed, s.samples);
+        for (Loop loop : {Loop::Baseline, Loop::Avx2, Loop::Auto}) {
+            s.loop = loop;
+            EdrMonteCarlo mc;
+            const EdrMonteCarloResult got = mc.run(in, s);
+            QCOMPARE(got.blocked, blocked);
+            QCOMPARE(got.accepted, want.accepted);
+            QCOMPARE(got.failed, want.failed);
+            QCOMPARE(got.cut, want.cut);
+            for (int j = 0; j < kEdrOutputCount; ++j) {
+                const std::vector<double> a = ref.keptSamples(EdrOutput(j));
+                const std::vector<double> b = mc.keptSamples(EdrOutput(j));
+                QCOMPARE(b.size(), want.accepted);
+                QVERIFY2(a.empty() ||
+                             std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0,
+                         edrOutputKey(EdrOutput(j)));
+                QVERIFY(sameDistribution(got.outputs[j], want.outputs[j]));
+            }
+        }
+    }
+}
+
 #include "test_edrcorrection.moc"
