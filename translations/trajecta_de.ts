@@ -258,10 +258,13 @@
         <source>no point inside the bounds keeps the outputs inside their limits</source>
         <translation>kein Punkt innerhalb der Grenzen hält die Ausgaben innerhalb ihrer Schranken</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="+1"/>
         <source>the Jacobian of the weighted residuals has rank {rank} for {count} free inputs: the data fix only combinations of {inputs} (a ridge of equal Q), no standard error for them</source>
-        <translation>die Jacobi-Matrix der gewichteten Residuen hat Rang {rank} bei {count} freien Eingaben: die Daten legen nur Kombinationen von {inputs} fest (ein Grat gleichen Q-Werts), kein Standardfehler für sie</translation>
+        <translation>
+            <numerusform>die Jacobi-Matrix der gewichteten Residuen hat Rang {rank} bei {count} freien Eingabe: die Daten legen nur Kombinationen von {inputs} fest (ein Grat gleichen Q-Werts), kein Standardfehler für sie</numerusform>
+            <numerusform>die Jacobi-Matrix der gewichteten Residuen hat Rang {rank} bei {count} freien Eingaben: die Daten legen nur Kombinationen von {inputs} fest (ein Grat gleichen Q-Werts), kein Standardfehler für sie</numerusform>
+        </translation>
     </message>
     <message>
         <location line="+1"/>
@@ -288,10 +291,13 @@
         <source>{input} ended on a bound of its range: the data would move it further, widen the bound only with evidence</source>
         <translation>{input} endete an einer Grenze seines Bereichs: die Daten würden den Wert weiter verschieben; die Grenze nur mit Belegen erweitern</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="+1"/>
         <source>{measured} measurements for {count} free inputs: the fit cannot determine them all</source>
-        <translation>{measured} Messwerte für {count} freie Eingaben: die Anpassung kann nicht alle bestimmen</translation>
+        <translation>
+            <numerusform>{measured} Messwert für {count} freie Eingaben: die Anpassung kann nicht alle bestimmen</numerusform>
+            <numerusform>{measured} Messwerte für {count} freie Eingaben: die Anpassung kann nicht alle bestimmen</numerusform>
+        </translation>
     </message>
     <message>
         <location line="+1"/>
@@ -363,10 +369,13 @@
         <source>bracket restricted to its feasible part [{lo}, {hi}] (elsewhere {reason})</source>
         <translation>Suchintervall auf seinen zulässigen Teil [{lo}, {hi}] eingeschränkt (sonst {reason})</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="+1"/>
         <source>bracket restricted to {count} feasible parts between {lo} and {hi} (elsewhere {reason})</source>
-        <translation>Suchintervall auf {count} zulässige Teile zwischen {lo} und {hi} eingeschränkt (sonst {reason})</translation>
+        <translation>
+            <numerusform>Suchintervall auf {count} zulässigen Teil zwischen {lo} und {hi} eingeschränkt (sonst {reason})</numerusform>
+            <numerusform>Suchintervall auf {count} zulässige Teile zwischen {lo} und {hi} eingeschränkt (sonst {reason})</numerusform>
+        </translation>
     </message>
     <message>
         <location line="+3"/>
@@ -767,6 +776,90 @@
         <location line="+1"/>
         <source>rest separation s_c - s_p</source>
         <translation>Endlagenabstand s_c - s_p</translation>
+    </message>
+    <message>
+        <source>the vehicle&apos;s weight</source>
+        <translation>das Gewicht des Fahrzeugs</translation>
+    </message>
+    <message>
+        <source>the overall length</source>
+        <translation>die Gesamtlänge</translation>
+    </message>
+    <message>
+        <source>the wheelbase</source>
+        <translation>der Radstand</translation>
+    </message>
+    <message>
+        <source>the overall width</source>
+        <translation>die Gesamtbreite</translation>
+    </message>
+    <message>
+        <source>the yaw moment of inertia</source>
+        <translation>das Gierträgheitsmoment</translation>
+    </message>
+    <message>
+        <source>an axle weight</source>
+        <translation>eine Achslast</translation>
+    </message>
+    <message>
+        <source>the front bumper to CG distance</source>
+        <translation>der Abstand von der vorderen Stoßstange zum Schwerpunkt</translation>
+    </message>
+    <message>
+        <source>vehicle 2&apos;s heading relative to vehicle 1</source>
+        <translation>die Ausrichtung von Fahrzeug 2 relativ zu Fahrzeug 1</translation>
+    </message>
+    <message>
+        <source>the impulse centroid</source>
+        <translation>der Stoßpunkt</translation>
+    </message>
+    <message>
+        <source>the restitution</source>
+        <translation>die Stoßzahl</translation>
+    </message>
+    <message>
+        <source>the recorder position</source>
+        <translation>die Position des Rekorders</translation>
+    </message>
+    <message>
+        <source>the recorder&apos;s mounting yaw</source>
+        <translation>der Einbau-Gierwinkel des Rekorders</translation>
+    </message>
+    <message>
+        <source>the recorded delta-V</source>
+        <translation>das aufgezeichnete Delta-V</translation>
+    </message>
+    <message>
+        <source>the corridor threshold</source>
+        <translation>die Schwelle des Korridors</translation>
+    </message>
+    <message>
+        <source>the corridor offset</source>
+        <translation>der Versatz des Korridors</translation>
+    </message>
+    <message>
+        <source>the corridor&apos;s lower factor</source>
+        <translation>der untere Faktor des Korridors</translation>
+    </message>
+    <message>
+        <source>the corridor&apos;s upper factor</source>
+        <translation>der obere Faktor des Korridors</translation>
+    </message>
+    <message>
+        <source>the Monte Carlo samples</source>
+        <translation>die Monte-Carlo-Stichproben</translation>
+    </message>
+    <message>
+        <source>the Monte Carlo seed</source>
+        <translation>der Monte-Carlo-Startwert</translation>
+    </message>
+    <message>
+        <source>the histogram bins</source>
+        <translation>die Histogrammklassen</translation>
+    </message>
+    <message>
+        <source>a pulse time</source>
+        <translation>ein Zeitpunkt des Pulses</translation>
     </message>
 </context>
 <context>
@@ -1249,6 +1342,10 @@
 </context>
 <context>
     <name>trajecta::render::VehicleDiagramFigure</name>
+    <message>
+        <source>Vehicle %1</source>
+        <translation>Fahrzeug %1</translation>
+    </message>
     <message>
         <location filename="../render/vehiclediagramfigure.cpp" line="+176"/>
         <source>R0 line</source>
@@ -1871,6 +1968,14 @@
         <source>The case changed during the run: run the Monte Carlo again.</source>
         <translation>Der Fall hat sich während des Laufs geändert: die Monte-Carlo-Simulation erneut ausführen.</translation>
     </message>
+    <message>
+        <source>Vehicle 1&apos;s, at its CG: marked on the histograms of vehicle 1&apos;s recorders. Saved in the case.</source>
+        <translation>Von Fahrzeug 1, an seinem Schwerpunkt: markiert in den Histogrammen der Rekorder von Fahrzeug 1. Wird im Fall gespeichert.</translation>
+    </message>
+    <message>
+        <source>Edit known true values</source>
+        <translation>Bekannte wahre Werte bearbeiten</translation>
+    </message>
 </context>
 <context>
     <name>trajecta::ui::EdrResultsPanel</name>
@@ -2012,6 +2117,18 @@
 </context>
 <context>
     <name>trajecta::ui::EdrSection</name>
+    <message>
+        <source>Figure %1. Vehicle %2 (%3) to scale in SAE axes (x forward, y right): outline and axles; plus: the CG; diamond and arrow: the impulse centroid and the direction of the estimated CG delta-V (PDOF); each recorder with its longitudinal axis as mounted and its zero box (dashed); solid line: the R0 line, where no correction exists; cross: the R0 point.</source>
+        <translation>Abbildung %1. Fahrzeug %2 (%3) maßstäblich in SAE-Achsen (x nach vorn, y nach rechts): Umriss und Achsen; Plus: der Schwerpunkt; Raute und Pfeil: der Stoßpunkt und die Richtung des geschätzten Schwerpunkt-Delta-V (PDOF); jeder Rekorder mit seiner Längsachse wie eingebaut und seiner Nullbox (gestrichelt); durchgezogene Linie: die R0-Linie, auf der keine Korrektur existiert; Kreuz: der R0-Punkt.</translation>
+    </message>
+    <message>
+        <source>All recorders</source>
+        <translation>Alle Rekorder</translation>
+    </message>
+    <message>
+        <source>Figure %1. |CG delta-V| of each recorder&apos;s vehicle as corrected from that recorder: the best estimate (dot), the Monte Carlo&apos;s 5th to 95th percentile (bar) and its minimum and maximum (whiskers) where it ran, and the module&apos;s raw reading |Δv^A| before the correction (diamond).</source>
+        <translation>Abbildung %1. |Schwerpunkt-Delta-V| des Fahrzeugs jedes Rekorders, aus diesem Rekorder korrigiert: der beste Schätzwert (Punkt), das 5. bis 95. Perzentil der Monte-Carlo-Simulation (Balken) und ihr Minimum und Maximum (Antennen), wo sie lief, und der Rohwert des Moduls |Δv^A| vor der Korrektur (Raute).</translation>
+    </message>
     <message>
         <location filename="../ui/report/edrsection.cpp" line="+94"/>
         <location line="+115"/>
@@ -4272,6 +4389,10 @@
         <source>%1 standard deviation</source>
         <translation>%1 Standardabweichung</translation>
     </message>
+    <message>
+        <source>hidden in this exercise</source>
+        <translation>in dieser Übung verborgen</translation>
+    </message>
 </context>
 <context>
     <name>trajecta::ui::ReportAppendix</name>
@@ -4710,17 +4831,6 @@
         <translation>Systemvorgabe</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Samples of a Monte Carlo when the case does not set them.</source>
-        <translation>Stichproben einer Monte-Carlo-Simulation, wenn der Fall sie nicht festlegt.</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+50"/>
-        <source>Seed of a Monte Carlo when the case does not set one: the same seed gives the same numbers.</source>
-        <translation>Startwert einer Monte-Carlo-Simulation, wenn der Fall keinen festlegt: derselbe Startwert ergibt dieselben Zahlen.</translation>
-    </message>
-    <message>
         <location line="-48"/>
         <source>&amp;Clear List</source>
         <translation>Liste &amp;leeren</translation>
@@ -4746,14 +4856,21 @@
         <translation>So oft werden ungespeicherte Änderungen gesichert, damit sie nach einem Absturz wiederhergestellt werden können. 0 schaltet die automatische Sicherung aus.</translation>
     </message>
     <message>
-        <location line="+33"/>
-        <source>Menus and panels that are already open change their language when Trajecta is restarted.</source>
-        <translation>Bereits geöffnete Menüs und Ansichten wechseln ihre Sprache nach einem Neustart von Trajecta.</translation>
-    </message>
-    <message>
         <location line="+13"/>
         <source>Expected a whole number from 0 to %1.</source>
         <translation>Erwartet: eine ganze Zahl von 0 bis %1.</translation>
+    </message>
+    <message>
+        <source>Paper of printed and exported reports. System default: US Letter where the locale uses it (the US, Canada, Mexico, ...), A4 elsewhere.</source>
+        <translation>Papierformat gedruckter und exportierter Berichte. Systemstandard: US Letter, wo die Region es verwendet (USA, Kanada, Mexiko, ...), sonst A4.</translation>
+    </message>
+    <message>
+        <source>Monte Carlo samples of the analyses and reports when the case file does not set them: a case file&apos;s own value wins.</source>
+        <translation>Monte-Carlo-Stichproben der Analysen und Berichte, wenn die Falldatei keine angibt: der eigene Wert einer Falldatei hat Vorrang.</translation>
+    </message>
+    <message>
+        <source>Monte Carlo seed when the case file does not set one: a case file&apos;s own value wins. The same seed gives the same numbers.</source>
+        <translation>Monte-Carlo-Startwert, wenn die Falldatei keinen angibt: der eigene Wert einer Falldatei hat Vorrang. Derselbe Startwert ergibt dieselben Zahlen.</translation>
     </message>
 </context>
 <context>
@@ -5217,6 +5334,29 @@ Der Impulssatz ergibt ein Fahrzeug-Delta-V von %1; mit dem aufgezeichneten Delta
         <location line="+7"/>
         <source>Move the impulse centroid of vehicle %1</source>
         <translation>Stoßpunkt von Fahrzeug %1 verschieben</translation>
+    </message>
+</context>
+<context>
+    <name>PulseFiles</name>
+    <message>
+        <source>Could not copy the pulse table %1 next to the case: %2</source>
+        <translation>Die Pulstabelle %1 konnte nicht neben den Fall kopiert werden: %2</translation>
+    </message>
+    <message>
+        <source>%1 already holds a different pulse table %2: the case names its table %3 by that name. Save the case in another folder.</source>
+        <translation>%1 enthält bereits eine andere Pulstabelle %2: Der Fall nennt seine Tabelle %3 mit diesem Namen. Speichern Sie den Fall in einem anderen Ordner.</translation>
+    </message>
+    <message>
+        <source>The pulse table %1 lies outside the case&apos;s folder: copy it into the new folder yourself, or name it by its absolute path.</source>
+        <translation>Die Pulstabelle %1 liegt außerhalb des Ordners des Falls: Kopieren Sie sie selbst in den neuen Ordner oder geben Sie sie mit ihrem absoluten Pfad an.</translation>
+    </message>
+    <message>
+        <source>There is no bundled example %1.</source>
+        <translation>Es gibt kein mitgeliefertes Beispiel %1.</translation>
+    </message>
+    <message>
+        <source>Could not create the folder %1 for the bundled example.</source>
+        <translation>Der Ordner %1 für das mitgelieferte Beispiel konnte nicht angelegt werden.</translation>
     </message>
 </context>
 </TS>

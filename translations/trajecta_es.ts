@@ -288,10 +288,13 @@
         <source>no point inside the bounds keeps the outputs inside their limits</source>
         <translation>ningún punto dentro de los límites mantiene las salidas dentro de sus cotas</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location filename="../core/diagnostics/catalogue.cpp" line="61"/>
         <source>the Jacobian of the weighted residuals has rank {rank} for {count} free inputs: the data fix only combinations of {inputs} (a ridge of equal Q), no standard error for them</source>
-        <translation>el jacobiano de los residuos ponderados tiene rango {rank} para {count} entradas libres: los datos solo fijan combinaciones de {inputs} (una cresta de igual Q), sin error estándar para ellas</translation>
+        <translation>
+            <numerusform>el jacobiano de los residuos ponderados tiene rango {rank} para {count} entrada libre: los datos solo fijan combinaciones de {inputs} (una cresta de igual Q), sin error estándar para ellas</numerusform>
+            <numerusform>el jacobiano de los residuos ponderados tiene rango {rank} para {count} entradas libres: los datos solo fijan combinaciones de {inputs} (una cresta de igual Q), sin error estándar para ellas</numerusform>
+        </translation>
     </message>
     <message>
         <location filename="../core/diagnostics/catalogue.cpp" line="62"/>
@@ -318,10 +321,13 @@
         <source>{input} ended on a bound of its range: the data would move it further, widen the bound only with evidence</source>
         <translation>{input} terminó en un límite de su intervalo: los datos lo desplazarían más allá; amplíe el límite solo con evidencias</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location filename="../core/diagnostics/catalogue.cpp" line="67"/>
         <source>{measured} measurements for {count} free inputs: the fit cannot determine them all</source>
-        <translation>{measured} mediciones para {count} entradas libres: el ajuste no puede determinarlas todas</translation>
+        <translation>
+            <numerusform>{measured} medición para {count} entradas libres: el ajuste no puede determinarlas todas</numerusform>
+            <numerusform>{measured} mediciones para {count} entradas libres: el ajuste no puede determinarlas todas</numerusform>
+        </translation>
     </message>
     <message>
         <location filename="../core/diagnostics/catalogue.cpp" line="68"/>
@@ -393,10 +399,13 @@
         <source>bracket restricted to its feasible part [{lo}, {hi}] (elsewhere {reason})</source>
         <translation>intervalo restringido a su parte factible [{lo}, {hi}] (en el resto, {reason})</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location filename="../core/diagnostics/catalogue.cpp" line="84"/>
         <source>bracket restricted to {count} feasible parts between {lo} and {hi} (elsewhere {reason})</source>
-        <translation>intervalo restringido a {count} partes factibles entre {lo} y {hi} (en el resto, {reason})</translation>
+        <translation>
+            <numerusform>intervalo restringido a {count} parte factible entre {lo} y {hi} (en el resto, {reason})</numerusform>
+            <numerusform>intervalo restringido a {count} partes factibles entre {lo} y {hi} (en el resto, {reason})</numerusform>
+        </translation>
     </message>
     <message>
         <location filename="../core/diagnostics/catalogue.cpp" line="87"/>
@@ -767,6 +776,90 @@
         <location filename="../core/pedestrian/rules.cpp" line="143"/>
         <source>rest separation s_c - s_p</source>
         <translation>separación entre posiciones finales s_c - s_p</translation>
+    </message>
+    <message>
+        <source>the vehicle&apos;s weight</source>
+        <translation>el peso del vehículo</translation>
+    </message>
+    <message>
+        <source>the overall length</source>
+        <translation>la longitud total</translation>
+    </message>
+    <message>
+        <source>the wheelbase</source>
+        <translation>la batalla</translation>
+    </message>
+    <message>
+        <source>the overall width</source>
+        <translation>la anchura total</translation>
+    </message>
+    <message>
+        <source>the yaw moment of inertia</source>
+        <translation>el momento de inercia de guiñada</translation>
+    </message>
+    <message>
+        <source>an axle weight</source>
+        <translation>una carga por eje</translation>
+    </message>
+    <message>
+        <source>the front bumper to CG distance</source>
+        <translation>la distancia del paragolpes delantero al CG</translation>
+    </message>
+    <message>
+        <source>vehicle 2&apos;s heading relative to vehicle 1</source>
+        <translation>la orientación del vehículo 2 respecto al vehículo 1</translation>
+    </message>
+    <message>
+        <source>the impulse centroid</source>
+        <translation>el centroide del impulso</translation>
+    </message>
+    <message>
+        <source>the restitution</source>
+        <translation>la restitución</translation>
+    </message>
+    <message>
+        <source>the recorder position</source>
+        <translation>la posición del registrador</translation>
+    </message>
+    <message>
+        <source>the recorder&apos;s mounting yaw</source>
+        <translation>la guiñada de montaje del registrador</translation>
+    </message>
+    <message>
+        <source>the recorded delta-V</source>
+        <translation>el delta-V registrado</translation>
+    </message>
+    <message>
+        <source>the corridor threshold</source>
+        <translation>el umbral del corredor</translation>
+    </message>
+    <message>
+        <source>the corridor offset</source>
+        <translation>el desplazamiento del corredor</translation>
+    </message>
+    <message>
+        <source>the corridor&apos;s lower factor</source>
+        <translation>el factor inferior del corredor</translation>
+    </message>
+    <message>
+        <source>the corridor&apos;s upper factor</source>
+        <translation>el factor superior del corredor</translation>
+    </message>
+    <message>
+        <source>the Monte Carlo samples</source>
+        <translation>las muestras de Monte Carlo</translation>
+    </message>
+    <message>
+        <source>the Monte Carlo seed</source>
+        <translation>la semilla de Monte Carlo</translation>
+    </message>
+    <message>
+        <source>the histogram bins</source>
+        <translation>las clases del histograma</translation>
+    </message>
+    <message>
+        <source>a pulse time</source>
+        <translation>un instante del pulso</translation>
     </message>
 </context>
 <context>
@@ -1249,6 +1342,10 @@
 </context>
 <context>
     <name>trajecta::render::VehicleDiagramFigure</name>
+    <message>
+        <source>Vehicle %1</source>
+        <translation>Vehículo %1</translation>
+    </message>
     <message>
         <location filename="../render/vehiclediagramfigure.cpp" line="176"/>
         <source>R0 line</source>
@@ -1871,6 +1968,14 @@
         <source>The case changed during the run: run the Monte Carlo again.</source>
         <translation>El caso cambió durante la ejecución: vuelva a ejecutar el Monte Carlo.</translation>
     </message>
+    <message>
+        <source>Vehicle 1&apos;s, at its CG: marked on the histograms of vehicle 1&apos;s recorders. Saved in the case.</source>
+        <translation>Del vehículo 1, en su centro de gravedad: marcado en los histogramas de los registradores del vehículo 1. Se guarda en el caso.</translation>
+    </message>
+    <message>
+        <source>Edit known true values</source>
+        <translation>Editar los valores verdaderos conocidos</translation>
+    </message>
 </context>
 <context>
     <name>trajecta::ui::EdrResultsPanel</name>
@@ -2012,6 +2117,18 @@
 </context>
 <context>
     <name>trajecta::ui::EdrSection</name>
+    <message>
+        <source>Figure %1. Vehicle %2 (%3) to scale in SAE axes (x forward, y right): outline and axles; plus: the CG; diamond and arrow: the impulse centroid and the direction of the estimated CG delta-V (PDOF); each recorder with its longitudinal axis as mounted and its zero box (dashed); solid line: the R0 line, where no correction exists; cross: the R0 point.</source>
+        <translation>Figura %1. Vehículo %2 (%3) a escala en ejes SAE (x hacia delante, y a la derecha): contorno y ejes; más: el CG; rombo y flecha: el centroide del impulso y la dirección del delta-V estimado en el CG (PDOF); cada registrador con su eje longitudinal tal como está montado y su caja cero (a trazos); línea continua: la línea R0, donde no existe corrección; cruz: el punto R0.</translation>
+    </message>
+    <message>
+        <source>All recorders</source>
+        <translation>Todos los registradores</translation>
+    </message>
+    <message>
+        <source>Figure %1. |CG delta-V| of each recorder&apos;s vehicle as corrected from that recorder: the best estimate (dot), the Monte Carlo&apos;s 5th to 95th percentile (bar) and its minimum and maximum (whiskers) where it ran, and the module&apos;s raw reading |Δv^A| before the correction (diamond).</source>
+        <translation>Figura %1. |Delta-V en el CG| del vehículo de cada registrador, corregido a partir de ese registrador: la mejor estimación (punto), los percentiles 5 a 95 del Monte Carlo (barra) y su mínimo y máximo (bigotes) donde se ejecutó, y la lectura bruta del módulo |Δv^A| antes de la corrección (rombo).</translation>
+    </message>
     <message>
         <location filename="../ui/report/edrsection.cpp" line="94"/>
         <location filename="../ui/report/edrsection.cpp" line="209"/>
@@ -4272,6 +4389,10 @@
         <source>%1 standard deviation</source>
         <translation>%1 desviación típica</translation>
     </message>
+    <message>
+        <source>hidden in this exercise</source>
+        <translation>oculto en este ejercicio</translation>
+    </message>
 </context>
 <context>
     <name>trajecta::ui::ReportAppendix</name>
@@ -4710,17 +4831,6 @@
         <translation>Predeterminado del sistema</translation>
     </message>
     <message>
-        <location filename="../ui/settings/settingsdialog.cpp" line="124"/>
-        <source>Samples of a Monte Carlo when the case does not set them.</source>
-        <translation>Muestras de un Monte Carlo cuando el caso no las fija.</translation>
-    </message>
-    <message>
-        <location filename="../ui/settings/settingsdialog.cpp" line="125"/>
-        <location filename="../ui/settings/settingsdialog.cpp" line="175"/>
-        <source>Seed of a Monte Carlo when the case does not set one: the same seed gives the same numbers.</source>
-        <translation>Semilla de un Monte Carlo cuando el caso no fija ninguna: la misma semilla da los mismos números.</translation>
-    </message>
-    <message>
         <location filename="../ui/settings/settingsdialog.cpp" line="127"/>
         <source>&amp;Clear List</source>
         <translation>&amp;Vaciar lista</translation>
@@ -4746,14 +4856,21 @@
         <translation>Los cambios sin guardar se conservan con esta frecuencia para poder recuperarlos tras un fallo. 0 desactiva el guardado automático.</translation>
     </message>
     <message>
-        <location filename="../ui/settings/settingsdialog.cpp" line="164"/>
-        <source>Menus and panels that are already open change their language when Trajecta is restarted.</source>
-        <translation>Los menús y paneles ya abiertos cambian de idioma al reiniciar Trajecta.</translation>
-    </message>
-    <message>
         <location filename="../ui/settings/settingsdialog.cpp" line="177"/>
         <source>Expected a whole number from 0 to %1.</source>
         <translation>Se esperaba un número entero de 0 a %1.</translation>
+    </message>
+    <message>
+        <source>Paper of printed and exported reports. System default: US Letter where the locale uses it (the US, Canada, Mexico, ...), A4 elsewhere.</source>
+        <translation>Papel de los informes impresos y exportados. Predeterminado del sistema: US Letter donde la configuración regional lo usa (EE. UU., Canadá, México, ...), A4 en el resto.</translation>
+    </message>
+    <message>
+        <source>Monte Carlo samples of the analyses and reports when the case file does not set them: a case file&apos;s own value wins.</source>
+        <translation>Muestras de Monte Carlo de los análisis e informes cuando el archivo del caso no las fija: prevalece el valor propio del archivo del caso.</translation>
+    </message>
+    <message>
+        <source>Monte Carlo seed when the case file does not set one: a case file&apos;s own value wins. The same seed gives the same numbers.</source>
+        <translation>Semilla de Monte Carlo cuando el archivo del caso no fija ninguna: prevalece el valor propio del archivo del caso. La misma semilla da los mismos números.</translation>
     </message>
 </context>
 <context>
@@ -5217,6 +5334,29 @@ La cantidad de movimiento da un delta-V del vehículo de %1; compárelo con el d
         <location filename="../ui/edr/vehiclediagramview.cpp" line="185"/>
         <source>Move the impulse centroid of vehicle %1</source>
         <translation>Mover el centroide del impulso del vehículo %1</translation>
+    </message>
+</context>
+<context>
+    <name>PulseFiles</name>
+    <message>
+        <source>Could not copy the pulse table %1 next to the case: %2</source>
+        <translation>No se pudo copiar la tabla de pulso %1 junto al caso: %2</translation>
+    </message>
+    <message>
+        <source>%1 already holds a different pulse table %2: the case names its table %3 by that name. Save the case in another folder.</source>
+        <translation>%1 ya contiene otra tabla de pulso %2: el caso nombra su tabla %3 con ese nombre. Guarde el caso en otra carpeta.</translation>
+    </message>
+    <message>
+        <source>The pulse table %1 lies outside the case&apos;s folder: copy it into the new folder yourself, or name it by its absolute path.</source>
+        <translation>La tabla de pulso %1 está fuera de la carpeta del caso: cópiela usted mismo a la nueva carpeta o nómbrela con su ruta absoluta.</translation>
+    </message>
+    <message>
+        <source>There is no bundled example %1.</source>
+        <translation>No hay ningún ejemplo incluido %1.</translation>
+    </message>
+    <message>
+        <source>Could not create the folder %1 for the bundled example.</source>
+        <translation>No se pudo crear la carpeta %1 para el ejemplo incluido.</translation>
     </message>
 </context>
 </TS>

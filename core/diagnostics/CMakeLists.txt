@@ -5,6 +5,6 @@
 # English templates. Words and units are chosen by output/ and ui/.
 trajecta_core_library(trajecta_diagnostics
   diagnostic.h diagnostic.cpp
-  catalogue.cpp
+  catalogue.cpp plural.h
   text.h text.cpp)
 target_link_libraries(trajecta_diagnostics PUBLIC trajecta_units)

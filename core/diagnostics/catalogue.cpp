@@ -6,8 +6,14 @@
 // it (lupdate extracts TRAJECTA_TRANSLATE_NOOP under the context "Diagnostic").
 // Placeholders are {name}s of the diagnostic's arguments; a quantity is shown in the
 // display unit of the unit system.
+// A template whose words follow a count ("1 free input", "2 free inputs") is marked with
+// TRAJECTA_TRANSLATE_N_NOOP (a plural message for Qt) and has its English singular in
+// diagnosticPlurals() below (diagnostics/plural.h).
 
 #include "diagnostics/diagnostic.h"
+#include "diagnostics/plural.h"
+
+#include <cmath>
 
 namespace trajecta::core {
 
@@ -61,13 +67,13 @@ const std::vector<DiagnosticTemplate>& diagnosticCatalogue()
         {"pedestrian.fit.profile_cancelled", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "cancelled while profiling; the fit itself is complete")},
         {"pedestrian.fit.undefined", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "the model is undefined everywhere the search went inside the bounds")},
         {"pedestrian.fit.infeasible", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "no point inside the bounds keeps the outputs inside their limits")},
-        {"pedestrian.fit.rank", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "the Jacobian of the weighted residuals has rank {rank} for {count} free inputs: the data fix only combinations of {inputs} (a ridge of equal Q), no standard error for them")},
+        {"pedestrian.fit.rank", TRAJECTA_TRANSLATE_N_NOOP("Diagnostic", "the Jacobian of the weighted residuals has rank {rank} for {count} free inputs: the data fix only combinations of {inputs} (a ridge of equal Q), no standard error for them")},
         {"pedestrian.fit.profile_below", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "the profile of {input} reached Q = {q}, below the reported minimum: the search missed part of a ridge; add starts (samples, polish)")},
         {"pedestrian.fit.undetermined", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "not determined by the data: Q stays within {tolerance} of its minimum over {percent}% of the bounds")},
         {"pedestrian.fit.poorly_determined", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "poorly determined: +-1 standard error spans more than {percent}% of the bounds")},
         {"pedestrian.fit.no_covariance", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "not determined: no covariance (singular Jacobian)")},
         {"pedestrian.fit.at_bound", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "{input} ended on a bound of its range: the data would move it further, widen the bound only with evidence")},
-        {"pedestrian.fit.few_measurements", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "{measured} measurements for {count} free inputs: the fit cannot determine them all")},
+        {"pedestrian.fit.few_measurements", TRAJECTA_TRANSLATE_N_NOOP("Diagnostic", "{measured} measurements for {count} free inputs: the fit cannot determine them all")},
         {"pedestrian.fit.lower_bound", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "vaulted rider: the speed found is a lower bound (any rider contact with the motorcycle or car lowers the launch speed)")},
         {"pedestrian.fit.quality_units", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "Q = sum (w (u - u_data))^2 with distances in ft and times in s, as published; the same in every display unit system")},
 
@@ -84,7 +90,7 @@ const std::vector<DiagnosticTemplate>& diagnosticCatalogue()
         {"pedestrian.solve.restricted_separation", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "bracket [{lo}, {hi}] restricted to [{minimum}, {hi}]: the vehicle stops before separation below vc0 = sqrt(2 a0 g s0) = {minimum}")},
         {"pedestrian.solve.clipped", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "bracket [{lo}, {hi}] clipped to the physical range of {unknown}")},
         {"pedestrian.solve.feasible_part", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "bracket restricted to its feasible part [{lo}, {hi}] (elsewhere {reason})")},
-        {"pedestrian.solve.feasible_parts", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "bracket restricted to {count} feasible parts between {lo} and {hi} (elsewhere {reason})")},
+        {"pedestrian.solve.feasible_parts", TRAJECTA_TRANSLATE_N_NOOP("Diagnostic", "bracket restricted to {count} feasible parts between {lo} and {hi} (elsewhere {reason})")},
 
         // Pedestrian: Type I checks, impact point, skid, uncertainty (pedestrian/analysis.h).
         {"pedestrian.typeone.scatter", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "Type I formulas describe the scatter of test populations, not this case: use them as a check of the Han-Brach (Type II) result")},
@@ -126,6 +132,40 @@ const std::vector<DiagnosticTemplate>& diagnosticCatalogue()
     };
     // clang-format on
     return catalogue;
+}
+
+const std::vector<DiagnosticPlural>& diagnosticPlurals()
+{
+    // clang-format off
+    static const std::vector<DiagnosticPlural> plurals{
+        {"pedestrian.fit.rank", "count", "the Jacobian of the weighted residuals has rank {rank} for {count} free input: the data fix only combinations of {inputs} (a ridge of equal Q), no standard error for them"},
+        {"pedestrian.fit.few_measurements", "measured", "{measured} measurement for {count} free inputs: the fit cannot determine them all"},
+        {"pedestrian.solve.feasible_parts", "count", "bracket restricted to {count} feasible part between {lo} and {hi} (elsewhere {reason})"},
+    };
+    // clang-format on
+    return plurals;
+}
+
+const DiagnosticPlural* findDiagnosticPlural(std::string_view code)
+{
+    for (const DiagnosticPlural& p : diagnosticPlurals())
+        if (code == p.code)
+            return &p;
+    return nullptr;
+}
+
+long long diagnosticCount(const DiagnosticPlural& plural, const Diagnostic& d)
+{
+    const DiagnosticArg* a = d.arg(plural.countArg);
+    return a && std::isfinite(a->value) ? std::llround(a->value) : -1;
+}
+
+std::string_view diagnosticTemplate(const Diagnostic& d)
+{
+    const DiagnosticPlural* p = findDiagnosticPlural(d.code);
+    if (p && diagnosticCount(*p, d) == 1)
+        return p->singular;
+    return diagnosticTemplate(d.code);
 }
 
 } // namespace trajecta::core

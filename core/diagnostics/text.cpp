@@ -3,6 +3,8 @@
 
 #include "diagnostics/text.h"
 
+#include "diagnostics/plural.h"
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -61,7 +63,7 @@ std::string diagnosticArgText(const DiagnosticArg& a, UnitSystem units)
 
 std::string diagnosticEnglish(const Diagnostic& d, UnitSystem units)
 {
-    return fillDiagnosticTemplate(diagnosticTemplate(d.code), d, [units](const DiagnosticArg& a) {
+    return fillDiagnosticTemplate(diagnosticTemplate(d), d, [units](const DiagnosticArg& a) {
         return diagnosticArgText(a, units);
     });
 }

@@ -3,26 +3,41 @@
 
 #include "document/diagnostictext.h"
 
+#include "diagnostics/plural.h"
+
 #include "document/unitformat.h"
 
 #include <QCoreApplication>
 #include <QLocale>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace trajecta::ui {
 
 namespace {
 
-const char* templateOf(const std::string& code)
+/// The template of `d` in the interface language. The catalogue's own pointer:
+/// QCoreApplication::translate looks the source text up as lupdate extracted it from
+/// TRAJECTA_TRANSLATE_NOOP("Diagnostic", ...); a template with plural forms
+/// (TRAJECTA_TRANSLATE_N_NOOP, diagnostics/plural.h) is looked up with its count, which
+/// picks the language's form (English's from translations/trajecta_en.ts).
+std::string translatedTemplate(const core::Diagnostic& d)
 {
-    // The catalogue's own pointer: QCoreApplication::translate looks the source text up
-    // as lupdate extracted it from TRAJECTA_TRANSLATE_NOOP("Diagnostic", ...).
+    const char* source = nullptr;
     for (const core::DiagnosticTemplate& t : core::diagnosticCatalogue())
-        if (code == t.code)
-            return t.text;
-    return nullptr;
+        if (d.code == t.code)
+            source = t.text;
+    if (!source)
+        return d.code;
+    const core::DiagnosticPlural* plural = core::findDiagnosticPlural(d.code);
+    const long long count = plural ? core::diagnosticCount(*plural, d) : -1;
+    if (count < 0)
+        return QCoreApplication::translate("Diagnostic", source).toStdString();
+    const int n = static_cast<int>(std::min<long long>(count, std::numeric_limits<int>::max()));
+    return QCoreApplication::translate("Diagnostic", source, nullptr, n).toStdString();
 }
 
 } // namespace
@@ -62,9 +77,7 @@ QString diagnosticArgument(const core::DiagnosticArg& arg, core::UnitSystem unit
 
 QString diagnosticMessage(const core::Diagnostic& d, core::UnitSystem units)
 {
-    const char* source = templateOf(d.code);
-    const std::string templ =
-        source ? QCoreApplication::translate("Diagnostic", source).toStdString() : d.code;
+    const std::string templ = translatedTemplate(d);
     return QString::fromStdString(
         core::fillDiagnosticTemplate(templ, d, [units](const core::DiagnosticArg& a) {
             return diagnosticArgument(a, units).toStdString();

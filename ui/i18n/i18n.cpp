@@ -87,6 +87,8 @@ QStringList availableLanguages()
         QDir(kAppDirectory).entryList({kAppPrefix + QStringLiteral("*.qm")}, QDir::Files);
     for (const QString& f : files)
         codes << QFileInfo(f).completeBaseName().mid(kAppPrefix.size());
+    // English, the source language, first; its catalogue holds only plural forms.
+    codes.removeAll(QStringLiteral("en"));
     codes.sort();
     codes.prepend(QStringLiteral("en"));
     return codes;
@@ -114,6 +116,7 @@ InstalledTranslations installTranslators(const QString& language)
 {
     removeInstalled();
     InstalledTranslations result{QStringLiteral("en"), {}};
+    bool translated = false;
     for (const QString& candidate : candidates(language)) {
         // English is the source language: the user prefers it over any translation after it.
         if (isEnglish(candidate))
@@ -134,7 +137,17 @@ InstalledTranslations installTranslators(const QString& language)
         }
         QCoreApplication::installTranslator(app);
         installed().push_back(app);
+        translated = true;
         break;
+    }
+    // English: the source strings, and the plural forms of the messages with a count
+    // ("1 sample", "2 samples"), which the source writes once.
+    if (!translated) {
+        if (QTranslator* en = load(kAppPrefix, QStringLiteral("en"), kAppDirectory)) {
+            QCoreApplication::installTranslator(en);
+            installed().push_back(en);
+            result.files << en->filePath();
+        }
     }
     return result;
 }

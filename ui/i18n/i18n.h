@@ -19,7 +19,8 @@ struct InstalledTranslations {
     /// Trajecta matched (the source strings are English).
     QString language;
     /// The .qm files loaded, Trajecta's first (":/i18n/trajecta_de.qm", then Qt's, e.g.
-    /// "/usr/share/qt6/translations/qtbase_de.qm"). Empty for English.
+    /// "/usr/share/qt6/translations/qtbase_de.qm"). For English only ":/i18n/trajecta_en.qm",
+    /// the plural forms.
     QStringList files;
 };
 
