@@ -3,8 +3,11 @@
 
 #include "document/analysisrunner.h"
 
+#include "document/settings.h"
+
 #include <QThread>
 
+#include <algorithm>
 #include <exception>
 
 namespace trajecta::ui {
@@ -27,6 +30,18 @@ AnalysisRunner::~AnalysisRunner()
     m_thread->wait();
 }
 
+core::RunOptions desktopRunOptions(const core::Case& c)
+{
+    core::RunOptions run;
+    const core::EdrMonteCarloSpec* spec =
+        c.edr && c.edr->montecarlo ? &*c.edr->montecarlo : nullptr;
+    if (!spec || !spec->samples)
+        run.samples = static_cast<std::size_t>(std::max(settings::monteCarloSamples.get(), 1));
+    if (!spec || !spec->seed)
+        run.seed = settings::monteCarloSeed.get();
+    return run;
+}
+
 bool AnalysisRunner::start(const core::PedestrianCase& pc, quint64 tag)
 {
     if (m_running)
@@ -38,9 +53,13 @@ bool AnalysisRunner::start(const core::PedestrianCase& pc, quint64 tag)
     // The worker gets a copy of the case and reports back by queued calls.
     auto cancel = m_cancel;
     AnalysisRunner* self = this;
-    QMetaObject::invokeMethod(m_worker, [self, pc, tag, cancel] {
+    const auto samples = static_cast<std::size_t>(std::max(settings::monteCarloSamples.get(), 1));
+    const std::uint64_t seed = settings::monteCarloSeed.get();
+    QMetaObject::invokeMethod(m_worker, [self, pc, tag, cancel, samples, seed] {
         core::AnalysisOptions options;
         options.stages = core::AnalysisStages::Full;
+        options.samples = samples;
+        options.seed = seed;
         options.cancel = cancel.get();
         int lastPermille = -1;
         options.progress = [self, &lastPermille, cancel](double f) {

@@ -9,6 +9,8 @@
 // a fit or a solve of its own: the fit and solve panels ask for this analysis and show its
 // stages.
 
+#include "casefile/casefile.h"
+#include "output/runoptions.h"
 #include "pedestrian/analysis.h"
 
 #include <QObject>
@@ -20,6 +22,12 @@ class QThread;
 
 namespace trajecta::ui {
 
+/// The Monte Carlo samples and seed of the desktop's analyses and reports of `c`: the user's
+/// defaults (Edit > Settings), except where the case sets its own (its EDR section's
+/// `montecarlo.samples` or `seed`), which win. The pedestrian section has no setting of its
+/// own, so its Monte Carlo always takes the defaults (settings::monteCarloSamples, Seed).
+core::RunOptions desktopRunOptions(const core::Case& c);
+
 class AnalysisRunner : public QObject {
     Q_OBJECT
 public:
@@ -28,7 +36,8 @@ public:
 
     bool isRunning() const { return m_running; }
     /// Starts the analysis of a copy of `pc`; `tag` comes back with the result (the
-    /// document's revision). Monte Carlo samples and seed are the command line's defaults.
+    /// document's revision). Monte Carlo samples and seed are the user's defaults
+    /// (desktopRunOptions()), read when it starts.
     /// False when an analysis is already running.
     bool start(const core::PedestrianCase& pc, quint64 tag);
     /// Asks the running analysis to stop; it finishes with `cancelled` set.

@@ -54,8 +54,8 @@ inline const SettingsOption<int> recentFilesLength{"files/recentLength", kMaxRec
 inline const SettingsOption<QString> unitSystem{"display/unitSystem", QStringLiteral("imperial")};
 /// Interface language as a BCP 47 name ("de", "es", "en"); empty follows the system locale.
 inline const SettingsOption<QString> language{"display/language", {}};
-/// Report paper size: "A4" or "Letter".
-inline const SettingsOption<QString> paperSize{"report/paperSize", QStringLiteral("A4")};
+/// Report paper size: "A4" or "Letter"; empty: by the locale (defaultReportPageSize()).
+inline const SettingsOption<QString> paperSize{"report/paperSize", {}};
 /// Default Monte Carlo sample count and seed for cases that do not set them.
 inline const SettingsOption<int> monteCarloSamples{"analysis/monteCarloSamples", 10000};
 inline const SettingsOption<qulonglong> monteCarloSeed{"analysis/monteCarloSeed", 1};

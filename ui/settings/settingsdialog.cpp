@@ -4,6 +4,7 @@
 #include "settings/settingsdialog.h"
 
 #include "document/settings.h"
+#include "i18n/i18n.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -41,15 +42,14 @@ SettingsDialog::SettingsDialog(QWidget* parent) : QDialog(parent)
     m_units = named(new QComboBox(this), "unitSystem");
     m_units->addItem(QString(), QStringLiteral("imperial"));
     m_units->addItem(QString(), QStringLiteral("metric"));
-    // The language names are written in their own language, as every program lists them.
+    // The languages the program ships (i18n/), each named in its own language, as every
+    // program lists them.
     m_language = named(new QComboBox(this), "language");
     m_language->addItem(QString(), QString());
-    m_language->addItem(QStringLiteral("English"), QStringLiteral("en"));
-    m_language->addItem(QStringLiteral("Deutsch"), QStringLiteral("de"));
-    m_language->addItem(QStringLiteral("Espa\u00f1ol"), QStringLiteral("es"));
-    m_languageNote = named(new QLabel(this), "languageNote");
-    m_languageNote->setWordWrap(true);
+    for (const QString& code : availableLanguages())
+        m_language->addItem(languageDisplayName(code), code);
     m_paper = named(new QComboBox(this), "paperSize");
+    m_paper->addItem(QString(), QString()); // the locale's: Letter in the US, A4 elsewhere
     m_paper->addItem(QStringLiteral("A4"), QStringLiteral("A4"));
     m_paper->addItem(QStringLiteral("US Letter"), QStringLiteral("Letter"));
     m_samples = named(new QSpinBox(this), "monteCarloSamples");
@@ -73,7 +73,6 @@ SettingsDialog::SettingsDialog(QWidget* parent) : QDialog(parent)
     auto* form = new QFormLayout;
     form->addRow(m_labels[0], m_units);
     form->addRow(m_labels[1], m_language);
-    form->addRow(QString(), m_languageNote);
     form->addRow(m_labels[2], m_paper);
     form->addRow(m_labels[3], m_samples);
     form->addRow(m_labels[4], m_seed);
@@ -98,7 +97,6 @@ SettingsDialog::SettingsDialog(QWidget* parent) : QDialog(parent)
     connect(m_buttons, &QDialogButtonBox::rejected, this, &SettingsDialog::reject);
     connect(m_buttons->button(QDialogButtonBox::RestoreDefaults), &QPushButton::clicked, this,
             &SettingsDialog::restoreDefaults);
-    connect(m_language, &QComboBox::currentIndexChanged, this, &SettingsDialog::updateLanguageNote);
     connect(m_seed, &QLineEdit::textChanged, this, &SettingsDialog::updateSeedState);
     connect(m_clearRecent, &QPushButton::clicked, this, [this] {
         // At once, as a Clear button does everywhere: the list is history, not a setting.
@@ -109,6 +107,12 @@ SettingsDialog::SettingsDialog(QWidget* parent) : QDialog(parent)
 
     retranslate();
     load();
+}
+
+QString SettingsDialog::seedToolTip()
+{
+    return tr("Monte Carlo seed when the case file does not set one: a case file's own value "
+              "wins. The same seed gives the same numbers.");
 }
 
 void SettingsDialog::retranslate()
@@ -124,16 +128,19 @@ void SettingsDialog::retranslate()
     m_units->setItemText(0, tr("Imperial (ft, mph, lb)"));
     m_units->setItemText(1, tr("Metric (m, km/h, kg)"));
     m_language->setItemText(0, tr("System default"));
-    m_samples->setToolTip(tr("Samples of a Monte Carlo when the case does not set them."));
-    m_seed->setToolTip(tr("Seed of a Monte Carlo when the case does not set one: the same "
-                          "seed gives the same numbers."));
+    m_paper->setItemText(0, tr("System default"));
+    m_paper->setToolTip(tr("Paper of printed and exported reports. System default: US Letter "
+                           "where the locale uses it (the US, Canada, Mexico, ...), A4 "
+                           "elsewhere."));
+    m_samples->setToolTip(tr("Monte Carlo samples of the analyses and reports when the case "
+                             "file does not set them: a case file's own value wins."));
+    m_seed->setToolTip(seedToolTip());
     m_clearRecent->setText(tr("&Clear List"));
     m_clearRecent->setToolTip(tr("Forget the recently opened files now."));
     m_autosave->setSuffix(tr(" s"));
     m_autosave->setSpecialValueText(tr("Off"));
     m_autosave->setToolTip(tr("Unsaved changes are kept this often, so that they can be "
                               "recovered after a crash. 0 switches autosave off."));
-    updateLanguageNote();
 }
 
 void SettingsDialog::load()
@@ -146,7 +153,6 @@ void SettingsDialog::load()
     m_recentLength->setValue(settings::recentFilesLength.get());
     m_clearRecent->setEnabled(!settings::recentFiles.get().isEmpty());
     m_autosave->setValue(settings::autosaveIntervalSeconds.get());
-    updateLanguageNote();
     updateSeedState();
 }
 
@@ -161,22 +167,12 @@ void SettingsDialog::restoreDefaults()
     m_autosave->setValue(settings::autosaveIntervalSeconds.defaultValue());
 }
 
-void SettingsDialog::updateLanguageNote()
-{
-    const bool changed = m_language->currentData().toString() != settings::language.get();
-    m_languageNote->setText(changed ? tr("Menus and panels that are already open change "
-                                         "their language when Trajecta is restarted.")
-                                    : QString());
-    m_languageNote->setVisible(changed);
-}
-
 void SettingsDialog::updateSeedState()
 {
     bool ok = false;
     m_seed->text().toULongLong(&ok);
     m_seed->setStyleSheet(ok ? QString() : QStringLiteral("QLineEdit { color: #b00020; }"));
-    m_seed->setToolTip(ok ? tr("Seed of a Monte Carlo when the case does not set one: the same "
-                               "seed gives the same numbers.")
+    m_seed->setToolTip(ok ? seedToolTip()
                           : tr("Expected a whole number from 0 to %1.")
                                 .arg(std::numeric_limits<qulonglong>::max()));
     m_buttons->button(QDialogButtonBox::Ok)->setEnabled(ok);
@@ -201,7 +197,6 @@ SettingsDialog::Changes SettingsDialog::apply()
     store(settings::recentFilesLength, m_recentLength->value(), &c.recentFilesLength);
     store(settings::autosaveIntervalSeconds, m_autosave->value(), &c.autosaveInterval);
     m_changes = c;
-    updateLanguageNote();
     return c;
 }
 

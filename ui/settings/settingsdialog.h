@@ -53,14 +53,13 @@ protected:
 
 private:
     void retranslate();
+    static QString seedToolTip();
     void restoreDefaults();
-    void updateLanguageNote();
     void updateSeedState();
     void accept() override;
 
     QComboBox* m_units;
     QComboBox* m_language;
-    QLabel* m_languageNote;
     QComboBox* m_paper;
     QSpinBox* m_samples;
     QLineEdit* m_seed;
