@@ -21,12 +21,23 @@ constexpr core::Dimension kLength = core::Dimension::Length;
 constexpr core::Dimension kSpeed = core::Dimension::Speed;
 constexpr core::SpeedStyle kRoad = core::SpeedStyle::Road;
 
+/// The target an overlay line is drawn for: its style's data pens at its resolution.
+struct OverlayTarget {
+    const FigureStyle& style;
+    double unitsPerPoint;
+};
+
 /// A line drawn twice, wide white under narrow black, so that it reads on any map colour.
-void haloLine(QPainter* p, const QLineF& l, double width, Qt::PenStyle style = Qt::SolidLine)
+/// The black line is a data pen of the style: on paper at least 0.75 pt wide, and a dotted
+/// or dashed one with its pattern in points, like every other figure's bounds.
+void haloLine(QPainter* p, const OverlayTarget& t, const QLineF& l, double width,
+              Qt::PenStyle style = Qt::SolidLine)
 {
-    p->setPen(QPen(Qt::white, width * 2.6, Qt::SolidLine, Qt::FlatCap));
+    const QPen top = t.style.dataPen(
+        QPen(EdrHeatMapFigure::overlayInk(), width, style, Qt::FlatCap), t.unitsPerPoint);
+    p->setPen(QPen(Qt::white, top.widthF() * 2.6, Qt::SolidLine, Qt::FlatCap));
     p->drawLine(l);
-    p->setPen(QPen(EdrHeatMapFigure::overlayInk(), width, style, Qt::FlatCap));
+    p->setPen(top);
     p->drawLine(l);
 }
 } // namespace
@@ -201,28 +212,31 @@ void EdrHeatMapFigure::drawCells(QPainter* p) const
 void EdrHeatMapFigure::drawOverlays(QPainter* p) const
 {
     const core::EdrMapOverlays& o = m_data.map->overlays();
+    const OverlayTarget target{style(), unitsPerPoint()};
     const double w = pt(1.0);
     p->setBrush(Qt::NoBrush);
     if (o.zero) {
         // The zero corridors as thin dotted bands, the zero box (their product) dashed.
         const core::EdrZeroCorridors& z = *o.zero;
         for (double x : {z.rxLo, z.rxHi})
-            haloLine(p, QLineF(toPixel({x, m_yMin}), toPixel({x, m_yMax})), w * 0.5, Qt::DotLine);
+            haloLine(p, target, QLineF(toPixel({x, m_yMin}), toPixel({x, m_yMax})), w * 0.5,
+                     Qt::DotLine);
         for (double y : {z.ryLo, z.ryHi})
-            haloLine(p, QLineF(toPixel({m_xMin, y}), toPixel({m_xMax, y})), w * 0.5, Qt::DotLine);
+            haloLine(p, target, QLineF(toPixel({m_xMin, y}), toPixel({m_xMax, y})), w * 0.5,
+                     Qt::DotLine);
         const QRectF box(toPixel({z.rxLo, z.ryLo}), toPixel({z.rxHi, z.ryHi}));
         for (const QLineF& l :
              {QLineF(box.topLeft(), box.topRight()), QLineF(box.topRight(), box.bottomRight()),
               QLineF(box.bottomRight(), box.bottomLeft()), QLineF(box.bottomLeft(), box.topLeft())})
-            haloLine(p, l, w * 0.8, Qt::DashLine);
+            haloLine(p, target, l, w * 0.8, Qt::DashLine);
     }
     if (o.r0Line.exists)
-        haloLine(p, QLineF(toPixel(o.r0LineEnds[0]), toPixel(o.r0LineEnds[1])), w * 1.3);
+        haloLine(p, target, QLineF(toPixel(o.r0LineEnds[0]), toPixel(o.r0LineEnds[1])), w * 1.3);
     if (o.r0Point) {
         const QPointF c = toPixel(*o.r0Point);
         const double a = pt(4);
-        haloLine(p, QLineF(c + QPointF(-a, -a), c + QPointF(a, a)), w * 1.2);
-        haloLine(p, QLineF(c + QPointF(-a, a), c + QPointF(a, -a)), w * 1.2);
+        haloLine(p, target, QLineF(c + QPointF(-a, -a), c + QPointF(a, a)), w * 1.2);
+        haloLine(p, target, QLineF(c + QPointF(-a, a), c + QPointF(a, -a)), w * 1.2);
     }
 }
 
@@ -230,6 +244,7 @@ void EdrHeatMapFigure::drawMarks(QPainter* p) const
 {
     const core::EdrMapOverlays& o = m_data.map->overlays();
     const FigureStyle& st = style();
+    const OverlayTarget target{st, unitsPerPoint()};
     const double u = pt(1.0);
     // The vehicle outline with its axles, and the CG.
     const core::EdrOutline ol = outline();
@@ -244,15 +259,15 @@ void EdrHeatMapFigure::drawMarks(QPainter* p) const
         if (ax != 0.0)
             p->drawLine(toPixel({ax, ol.halfWidth}), toPixel({ax, ol.halfWidth - 0.25}));
     const QPointF cg = toPixel({0.0, 0.0});
-    haloLine(p, QLineF(cg + QPointF(-4 * u, 0), cg + QPointF(4 * u, 0)), u);
-    haloLine(p, QLineF(cg + QPointF(0, -4 * u), cg + QPointF(0, 4 * u)), u);
+    haloLine(p, target, QLineF(cg + QPointF(-4 * u, 0), cg + QPointF(4 * u, 0)), u);
+    haloLine(p, target, QLineF(cg + QPointF(0, -4 * u), cg + QPointF(0, 4 * u)), u);
     // The impulse centroid and the direction of the true CG delta-V (the PDOF).
     const QPointF c = toPixel(o.impulseCentroid);
     const QPointF d(o.impulseDirection.x, o.impulseDirection.y);
-    haloLine(p, QLineF(c, c + d * pt(22)), u * 1.2);
+    haloLine(p, target, QLineF(c, c + d * pt(22)), u * 1.2);
     const QPointF tip = c + d * pt(22), side(-d.y(), d.x());
-    haloLine(p, QLineF(tip, tip - d * pt(5) + side * pt(3)), u * 1.2);
-    haloLine(p, QLineF(tip, tip - d * pt(5) - side * pt(3)), u * 1.2);
+    haloLine(p, target, QLineF(tip, tip - d * pt(5) + side * pt(3)), u * 1.2);
+    haloLine(p, target, QLineF(tip, tip - d * pt(5) - side * pt(3)), u * 1.2);
     const double r = pt(4);
     p->setPen(QPen(Qt::black, u * 0.8));
     p->setBrush(QColor(0xff, 0x8c, 0x00));

@@ -21,6 +21,32 @@ const QColor kReading(0x7f, 0x7f, 0x7f);
 const QColor kReference(0x2c, 0xa0, 0x2c);
 } // namespace
 
+EdrSummaryData EdrSummaryData::fromAnalysis(const core::EdrAnalysis& analysis,
+                                            const core::EdrAnalysis* monteCarlo)
+{
+    const core::EdrAnalysis& mc = monteCarlo ? *monteCarlo : analysis;
+    EdrSummaryData data;
+    for (std::size_t k = 0; k < analysis.recorders.size(); ++k) {
+        const core::EdrRecorderAnalysis& r = analysis.recorders[k];
+        if (r.status == core::EdrStatus::OnR0Line)
+            continue;
+        Row row;
+        row.name = QString::fromStdString(r.name);
+        row.best = core::norm(r.chain.dvCg[static_cast<std::size_t>(r.vehicle - 1)]);
+        row.reading = core::norm(r.readingVehicle);
+        if (k < mc.recorders.size() && mc.recorders[k].montecarlo &&
+            mc.recorders[k].montecarlo->accepted > 0) {
+            const core::EdrDistribution& d = (*mc.recorders[k].montecarlo)[core::EdrOutput::DvCg];
+            row.p05 = d.p05;
+            row.p95 = d.p95;
+            row.min = d.min;
+            row.max = d.max;
+        }
+        data.rows.push_back(row);
+    }
+    return data;
+}
+
 EdrSummaryFigure::EdrSummaryFigure(const FigureStyle& style)
     : Figure(core::UnitSystem::Imperial, style)
 {
@@ -123,7 +149,8 @@ void EdrSummaryFigure::draw(QPainter* p)
     }
     if (m_data.reference) {
         const double x = xAt(*m_data.reference);
-        p->setPen(QPen(st.ink(kReference), pt(st.linePt), Qt::DashLine));
+        p->setPen(
+            st.dataPen(QPen(st.ink(kReference), pt(st.linePt), Qt::DashLine), unitsPerPoint()));
         p->drawLine(QPointF(x, m_plot.top()), QPointF(x, m_plot.bottom()));
         p->drawText(QPointF(x + pt(3), m_plot.top() + fm.ascent()), tr("reference"));
     }

@@ -9,6 +9,7 @@
 // module says before the correction), and a reference value (a known true |Δv^CG|) as a
 // vertical line. Painted; the same figure on screen and on paper.
 
+#include "edr/analysis.h"
 #include "render/figure.h"
 
 #include <optional>
@@ -26,6 +27,14 @@ struct EdrSummaryData {
     };
     std::vector<Row> rows;
     std::optional<double> reference; ///< m/s
+
+    /// The rows of an analysis, the one builder of the desktop's chart and the report's:
+    /// every recorder with a correction (not on its R0 line), its |Δv^CG| estimate and raw
+    /// reading from `analysis`, and the 5-95 % and min-max ranges of |Δv^CG| from the Monte
+    /// Carlo of `monteCarlo` (an analysis of the same case that ran it; null: `analysis`'s
+    /// own). A Monte Carlo that accepted no sample gives no range.
+    static EdrSummaryData fromAnalysis(const core::EdrAnalysis& analysis,
+                                       const core::EdrAnalysis* monteCarlo = nullptr);
 };
 
 class EdrSummaryFigure : public Figure {

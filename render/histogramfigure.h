@@ -56,11 +56,25 @@ public:
     /// The bin under figure x, if any.
     std::optional<size_t> binAt(const QPointF& px) const;
     double preferredAspect() const override { return 0.6; }
+    /// The key of the marks (best, p50, p05, p95, min, max, true value) in figure
+    /// coordinates: in columns under the axis title, outside the plot, so that it covers no
+    /// bar however narrow the figure (the report's three EDR panels side by side).
+    QRectF keyRect() const;
+    /// The key's entries as drawn ("p05 20.48"), in order.
+    QStringList keyTexts() const;
 
 protected:
-    QRectF legendGeometry(const QRectF& plot, const QSizeF& size) const override;
+    void relayout() override;
+    void draw(QPainter* p) override;
 
 private:
+    struct KeyEntry {
+        QString text;
+        QLineSeries* series;
+    };
+    std::vector<KeyEntry> keyEntries() const;
+    void drawKey(QPainter* p) const;
+
     struct Marker {
         QLineSeries* series;
         double HistogramFigureData::*value;
@@ -74,7 +88,10 @@ private:
     std::vector<Marker> m_markers;
     QLineSeries* m_true;
     HistogramFigureData m_data;
-    bool m_legendLeft = false;
+    int m_keyColumns = 1;
+    double m_keyCell = 0.0;   ///< width of one key column
+    double m_keyLine = 0.0;   ///< height of one key row
+    double m_keyHeight = 0.0; ///< the room reserved under the chart
 };
 
 } // namespace trajecta::render

@@ -21,6 +21,64 @@ const QColor kRecorder(0x1f, 0x77, 0xb4);
 const QColor kWarning(0xd6, 0x27, 0x28);
 } // namespace
 
+VehicleDiagramData VehicleDiagramData::fromAnalysis(const core::EdrCase& edr,
+                                                    const core::EdrAnalysis& a, int vehicle,
+                                                    int selected)
+{
+    const int nRec = static_cast<int>(a.recorders.size());
+    VehicleDiagramData d;
+    vehicle = vehicle == 1 ? 1 : 0;
+    const core::EdrVehicle& v = edr.vehicles[static_cast<std::size_t>(vehicle)];
+    d.vehicleName = v.name.empty()
+                        ? VehicleDiagramFigure::tr("Vehicle %1").arg(vehicle + 1).toStdString()
+                        : v.name;
+    d.outline = v.outline();
+    d.impulseCentroid = v.impulseCentroid();
+    d.r0Line = a.r0Lines[static_cast<std::size_t>(vehicle)];
+    // The PDOF of the selected recorder's estimate, else of the first that has one.
+    std::vector<int> order;
+    if (selected >= 0)
+        order.push_back(selected);
+    for (int k = 0; k < nRec; ++k)
+        order.push_back(k);
+    for (int k : order) {
+        if (k >= nRec)
+            continue;
+        const core::EdrRecorderAnalysis& r = a.recorders[static_cast<std::size_t>(k)];
+        if (r.status != core::EdrStatus::Ok && r.status != core::EdrStatus::Sideswipe)
+            continue;
+        const core::Vec2 dv = r.chain.dvCg[static_cast<std::size_t>(vehicle)];
+        const double n = core::norm(dv);
+        if (n > 0) {
+            d.pdof = core::Vec2{dv.x / n, dv.y / n};
+            if (r.vehicle == vehicle + 1)
+                d.r0Point = r.r0Point;
+            break;
+        }
+    }
+    for (int k = 0; k < static_cast<int>(edr.recorders.size()); ++k) {
+        const core::EdrRecorder& rec = edr.recorders[static_cast<std::size_t>(k)].recorder;
+        if (rec.vehicle != vehicle + 1)
+            continue;
+        Recorder r;
+        r.name = rec.name;
+        r.position = rec.position();
+        r.yaw = rec.mounting.yawSI();
+        r.mirrored = rec.mounting.mirrored;
+        r.caseIndex = k;
+        if (k < nRec) {
+            const core::EdrRecorderAnalysis& ra = a.recorders[static_cast<std::size_t>(k)];
+            r.zero = ra.zero;
+            r.inZeroBox = ra.zero && ra.zero->contains(r.position);
+            r.onR0Line = ra.status == core::EdrStatus::OnR0Line;
+        }
+        if (k == selected)
+            d.selected = static_cast<int>(d.recorders.size());
+        d.recorders.push_back(std::move(r));
+    }
+    return d;
+}
+
 VehicleDiagramFigure::VehicleDiagramFigure(const FigureStyle& style)
     : Figure(core::UnitSystem::Imperial, style)
 {
@@ -123,7 +181,9 @@ void VehicleDiagramFigure::drawVehicle(QPainter* p) const
     const core::EdrOutline& o = m_data.outline;
     const double half = o.halfWidth > 0 ? o.halfWidth : 0.25 * (o.front + o.rear);
     const QRectF body(toPixel({-o.rear, -half}), toPixel({o.front, half}));
-    p->setPen(QPen(st.foreground(), pt(st.linePt), o.halfWidth > 0 ? Qt::SolidLine : Qt::DashLine));
+    p->setPen(st.dataPen(
+        QPen(st.foreground(), pt(st.linePt), o.halfWidth > 0 ? Qt::SolidLine : Qt::DashLine),
+        unitsPerPoint()));
     p->setBrush(st.subtle());
     p->drawRoundedRect(body, pt(6), pt(6));
     // Axles with their wheels.
@@ -165,7 +225,8 @@ void VehicleDiagramFigure::drawOverlays(QPainter* p) const
     p->setBrush(Qt::NoBrush);
     for (const auto& r : m_data.recorders)
         if (r.zero) {
-            p->setPen(QPen(st.ink(kRecorder), pt(st.thinPt), Qt::DashLine));
+            p->setPen(
+                st.dataPen(QPen(st.ink(kRecorder), pt(st.thinPt), Qt::DashLine), unitsPerPoint()));
             p->drawRect(QRectF(toPixel({r.zero->rxLo, r.zero->ryLo}),
                                toPixel({r.zero->rxHi, r.zero->ryHi})));
         }

@@ -10,6 +10,8 @@
 // mounting) and its zero box, the R0 line and the R0 point. The figure also answers which
 // handle (a recorder or the impulse centroid) is under a pixel, for the diagram view's drags.
 
+#include "edr/analysis.h"
+#include "edr/case.h"
 #include "edr/correction.h"
 #include "edr/vehicle.h"
 #include "render/figure.h"
@@ -30,6 +32,7 @@ struct VehicleDiagramData {
         bool inZeroBox = false; ///< inside its own zero box
         bool onR0Line = false;  ///< no correction exists there
         std::optional<core::EdrZeroCorridors> zero;
+        int caseIndex = -1; ///< the recorder's index in the case (and its analysis)
     };
     std::string vehicleName;
     core::EdrOutline outline;
@@ -40,6 +43,15 @@ struct VehicleDiagramData {
     std::optional<core::Vec2> r0Point;
     std::vector<Recorder> recorders;
     int selected = -1; ///< the recorder drawn highlighted
+
+    /// Vehicle `vehicle` (0 or 1) of `edr` with the geometry `analysis` (the analysis of
+    /// `edr`) found for it: the one builder of the desktop's diagram and the report's. The
+    /// PDOF arrow is the CG delta-V of recorder `selected` (a case index; -1: none) when it
+    /// has one, else of the first recorder that has one; the R0 point is that recorder's
+    /// when it sits in this vehicle.
+    static VehicleDiagramData fromAnalysis(const core::EdrCase& edr,
+                                           const core::EdrAnalysis& analysis, int vehicle,
+                                           int selected = -1);
 };
 
 class VehicleDiagramFigure : public Figure {

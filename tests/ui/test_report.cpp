@@ -16,6 +16,12 @@
 #include "output/pedestrianjson.h"
 #include "output/pedestrianreconstruction.h"
 #include "pedestrian/model.h"
+#include "render/displayunits.h"
+#include "render/edrheatmapfigure.h"
+#include "render/edrsummaryfigure.h"
+#include "render/figurestyle.h"
+#include "render/histogramfigure.h"
+#include "render/vehiclediagramfigure.h"
 #include "report/reporttext.h"
 #include "report/reportwriter.h"
 #include "units/units.h"
@@ -26,6 +32,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLegend>
+#include <QPaintEngine>
 #include <QPainter>
 #include <QPrinter>
 #include <QProcess>
@@ -202,6 +210,102 @@ bool writeReport(const QString& casePath, const QString& pdf, ReportOptions o = 
     return ok;
 }
 
+/// A paint device of 2000 x 1200 pixels at 300 dpi (a report page's resolution) that
+/// records the pen of every line, path, polygon, rectangle and ellipse drawn on it.
+class PenRecorder : public QPaintDevice {
+public:
+    std::vector<QPen> pens() const { return m_engine.used; }
+    QPaintEngine* paintEngine() const override { return &m_engine; }
+
+protected:
+    int metric(PaintDeviceMetric m) const override
+    {
+        switch (m) {
+        case PdmWidth:
+            return 2000;
+        case PdmHeight:
+            return 1200;
+        case PdmWidthMM:
+            return 169;
+        case PdmHeightMM:
+            return 102;
+        case PdmDpiX:
+        case PdmDpiY:
+        case PdmPhysicalDpiX:
+        case PdmPhysicalDpiY:
+            return 300;
+        case PdmDepth:
+            return 32;
+        case PdmNumColors:
+            return 0x7fffffff;
+        case PdmDevicePixelRatio:
+            return 1;
+        case PdmDevicePixelRatioScaled:
+            return static_cast<int>(devicePixelRatioFScale());
+        default:
+            return 0;
+        }
+    }
+
+private:
+    struct Engine : QPaintEngine {
+        Engine() : QPaintEngine(QPaintEngine::AllFeatures) {}
+        bool begin(QPaintDevice*) override { return true; }
+        bool end() override { return true; }
+        void updateState(const QPaintEngineState& s) override
+        {
+            if (s.state() & QPaintEngine::DirtyPen)
+                pen = s.pen();
+        }
+        void drawLines(const QLineF*, int) override { used.push_back(pen); }
+        void drawPath(const QPainterPath&) override { used.push_back(pen); }
+        void drawPolygon(const QPointF*, int, PolygonDrawMode) override { used.push_back(pen); }
+        void drawRects(const QRectF*, int) override { used.push_back(pen); }
+        void drawEllipse(const QRectF&) override { used.push_back(pen); }
+        void drawPixmap(const QRectF&, const QPixmap&, const QRectF&) override {}
+        void drawTextItem(const QPointF&, const QTextItem&) override {}
+        Type type() const override { return QPaintEngine::User; }
+        QPen pen;
+        std::vector<QPen> used;
+    };
+    mutable Engine m_engine;
+};
+
+/// The dashed and dotted pens `figure` draws at 300 dpi, and those of them that are not
+/// print data pens (at least the style's minimum width, the pattern set in points).
+std::pair<int, QStringList> brokenPens(trajecta::render::Figure& figure)
+{
+    PenRecorder device;
+    {
+        QPainter p(&device);
+        figure.paint(&p, QRectF(0, 0, 2000, 1200));
+    }
+    const double minWidth = figure.style().minDataPt * 300.0 / 72.0;
+    int dashed = 0;
+    QStringList bad;
+    for (const QPen& pen : device.pens()) {
+        if (pen.style() == Qt::SolidLine || pen.style() == Qt::NoPen)
+            continue;
+        ++dashed;
+        if (pen.style() != Qt::CustomDashLine || pen.widthF() < minWidth - 1e-9)
+            bad << QStringLiteral("style %1 width %2").arg(int(pen.style())).arg(pen.widthF());
+    }
+    return {dashed, bad};
+}
+
+/// The render-layer figures of type F among a report's figures, with their pages.
+template <class F>
+std::vector<std::pair<int, std::shared_ptr<F>>>
+figuresOf(const std::vector<trajecta::ui::PlacedFigure>& placed)
+{
+    std::vector<std::pair<int, std::shared_ptr<F>>> out;
+    for (const trajecta::ui::PlacedFigure& f : placed)
+        for (const auto& part : f.parts)
+            if (auto typed = std::dynamic_pointer_cast<F>(part))
+                out.emplace_back(f.page, typed);
+    return out;
+}
+
 } // namespace
 
 class TestReport : public QObject {
@@ -226,7 +330,11 @@ private slots:
     void archivalPdf();
     void goldenPages_data();
     void goldenPages();
+    void movedFigureFailsGoldenPages_data();
     void movedFigureFailsGoldenPages();
+    void edrFiguresAreTheWorkspaces();
+    void histogramKeysCoverNoBar();
+    void overlaysUsePrintPens();
     void exportFromMainWindow();
     void printerTakesTheSamePath();
 
@@ -713,6 +821,10 @@ void TestReport::archivalPdf()
              qPrintable(meta));
     QVERIFY(meta.contains(QString::fromStdString(c.title)));
     QVERIFY2(meta.contains(QString::fromStdString(c.investigator)), qPrintable(meta));
+    // The XMP dates agree with the information dictionary's (UTC, "Z") in any time zone.
+    QVERIFY2(meta.contains(QRegularExpression(QStringLiteral(
+                 "<xmp:CreateDate>\\d{4}-\\d\\d-\\d\\dT[\\d:]{8}Z</xmp:CreateDate>"))),
+             qPrintable(meta));
     const QString fonts = toolOutput(QStringLiteral("pdffonts"), {pdf});
     const QStringList rows = fonts.split('\n', Qt::SkipEmptyParts).mid(2);
     QVERIFY2(!rows.isEmpty(), qPrintable(fonts));
@@ -827,25 +939,186 @@ void TestReport::goldenPages()
     QVERIFY2(failures.isEmpty(), qPrintable(failures));
 }
 
+void TestReport::movedFigureFailsGoldenPages_data()
+{
+    goldenPages_data();
+}
+
 void TestReport::movedFigureFailsGoldenPages()
 {
-    // The comparison sees a figure moved by 4 mm (the test-only offset).
+    // The comparison sees a figure moved by 4 mm (the test-only offset): every page that
+    // holds a figure fails, the IPTM report's vehicle diagrams and summary chart included.
     if (qEnvironmentVariableIntValue("TRAJECTA_UPDATE_GOLDEN"))
         QSKIP("updating the references");
-    const QString pdf = m_dir.filePath(QStringLiteral("s8-moved.pdf"));
+    QFETCH(QString, casePath);
+    QFETCH(QString, name);
+    const QString pdf = m_dir.filePath(name + QStringLiteral("-moved.pdf"));
     ReportOptions o;
     o.run.samples = 2000;
     o.run.seed = 1;
     o.runTime = QDateTime(QDate(2026, 1, 2), QTime(3, 4), Qt::UTC);
     o.testFigureOffsetMm = 4.0;
-    QVERIFY(writeReport(kS8, pdf, o));
-    const QString moved = m_dir.filePath(QStringLiteral("moved"));
-    const QStringList pages = rasterise(pdf, m_dir.filePath(QStringLiteral("moved-pages")));
+    o.caseFileName = QFileInfo(casePath).fileName();
+    o.pageSize = QPageSize::A4;
+    ReportWriter w(core::readCaseFile(casePath.toStdString()), o);
+    QString error;
+    QVERIFY2(w.writePdf(pdf, &error), qPrintable(error));
+    const QString moved = m_dir.filePath(name + QStringLiteral("-moved"));
+    const QStringList pages = rasterise(pdf, m_dir.filePath(name + QStringLiteral("-moved-pages")));
     QDir().mkpath(moved);
-    const QString failures = compareGolden(QStringLiteral("s8"), pages, moved);
-    QVERIFY2(failures.contains(QStringLiteral("pixels differ")), qPrintable(failures));
+    const QString failures = compareGolden(name, pages, moved);
+    QVERIFY(!w.figures().empty());
+    for (const trajecta::ui::PlacedFigure& f : w.figures())
+        QVERIFY2(failures.contains(QStringLiteral("page %1: ").arg(f.page)),
+                 qPrintable(QStringLiteral("page %1 (%2) passes: %3")
+                                .arg(f.page)
+                                .arg(f.caption.left(40), failures)));
     // The difference image is written next to the output.
-    QVERIFY(!QDir(moved).entryList({QStringLiteral("s8-*-diff.png")}).isEmpty());
+    QVERIFY(!QDir(moved).entryList({name + QStringLiteral("-*-diff.png")}).isEmpty());
+}
+
+void TestReport::edrFiguresAreTheWorkspaces()
+{
+    // Issue 9 item 8: the EDR section shows the EDR workspace's figures, built by the same
+    // builders from the same analysis: each vehicle with a recorder to scale (before the
+    // recorders' tables), and the Monte Carlo summary chart (after them).
+    const core::Case c = core::readCaseFile(kIptm.toStdString());
+    ReportOptions o;
+    o.run.samples = 2000;
+    o.run.seed = 1;
+    o.pageSize = QPageSize::A4;
+    ReportWriter w(c, o);
+    QByteArray pdf;
+    QVERIFY(w.renderPdf(&pdf));
+    const std::vector<trajecta::ui::PlacedFigure> placed = w.figures();
+    core::EdrAnalysisOptions eo;
+    eo.samples = 2000;
+    eo.seed = 1;
+    const core::EdrAnalysis a = core::analyseEdr(*c.edr, eo);
+
+    const auto diagrams = figuresOf<trajecta::render::VehicleDiagramFigure>(placed);
+    const auto histograms = figuresOf<trajecta::render::HistogramFigure>(placed);
+    const auto summaries = figuresOf<trajecta::render::EdrSummaryFigure>(placed);
+    // One diagram per vehicle that carries a recorder, in vehicle order.
+    std::vector<std::size_t> carrying;
+    for (std::size_t v = 0; v < 2; ++v)
+        for (const core::EdrCaseRecorder& r : c.edr->recorders)
+            if (r.recorder.vehicle == int(v) + 1) {
+                carrying.push_back(v);
+                break;
+            }
+    QVERIFY(!carrying.empty());
+    QCOMPARE(diagrams.size(), carrying.size());
+    QCOMPARE(histograms.size(), 3 * a.recorders.size());
+    QCOMPARE(summaries.size(), std::size_t(1));
+    std::size_t drawn = 0;
+    for (std::size_t i = 0; i < carrying.size(); ++i) {
+        const std::size_t v = carrying[i];
+        const trajecta::render::VehicleDiagramData& d = diagrams[i].second->data();
+        QCOMPARE(d.vehicleName, c.edr->vehicles[v].name);
+        QVERIFY(diagrams[i].first <= histograms.front().first);
+        drawn += d.recorders.size();
+        QCOMPARE(d.r0Line.exists, a.r0Lines[v].exists);
+        QVERIFY(d.pdof.has_value());
+        for (const trajecta::render::VehicleDiagramData::Recorder& r : d.recorders) {
+            const auto k = static_cast<std::size_t>(r.caseIndex);
+            QCOMPARE(c.edr->recorders[k].recorder.vehicle, int(v) + 1);
+            QCOMPARE(r.position.x, c.edr->recorders[k].recorder.position().x);
+            QCOMPARE(r.position.y, c.edr->recorders[k].recorder.position().y);
+            QCOMPARE(r.zero.has_value(), a.recorders[k].zero.has_value());
+            if (r.zero)
+                QCOMPARE(r.zero->rxLo, a.recorders[k].zero->rxLo);
+        }
+        // The desktop's builder gives the same figure for the same analysis.
+        const auto desktop = trajecta::render::VehicleDiagramData::fromAnalysis(*c.edr, a, int(v));
+        QCOMPARE(d.recorders.size(), desktop.recorders.size());
+        QCOMPARE(d.pdof->x, desktop.pdof->x);
+        QCOMPARE(d.r0Point.has_value(), desktop.r0Point.has_value());
+    }
+    QCOMPARE(drawn, a.recorders.size());
+    // The summary chart: each recorder's |dv^CG| and its Monte Carlo's 5-95 % and min-max.
+    QVERIFY(summaries.front().first >= histograms.back().first);
+    const trajecta::render::EdrSummaryData& sum = summaries.front().second->data();
+    QCOMPARE(sum.rows.size(), a.recorders.size());
+    for (std::size_t k = 0; k < a.recorders.size(); ++k) {
+        const core::EdrRecorderAnalysis& r = a.recorders[k];
+        const auto& row = sum.rows[k];
+        QCOMPARE(row.name, QString::fromStdString(r.name));
+        QCOMPARE(row.best, core::norm(r.chain.dvCg[std::size_t(r.vehicle - 1)]));
+        QCOMPARE(row.reading, core::norm(r.readingVehicle));
+        const core::EdrDistribution& d = (*r.montecarlo)[core::EdrOutput::DvCg];
+        QVERIFY(row.p05 && row.p95 && row.min && row.max);
+        QCOMPARE(*row.p05, d.p05);
+        QCOMPARE(*row.p95, d.p95);
+        QCOMPARE(*row.min, d.min);
+        QCOMPARE(*row.max, d.max);
+    }
+    // Captioned as figures of the section.
+    int captions = 0;
+    for (const trajecta::ui::PlacedFigure& f : placed)
+        captions += f.caption.contains(QStringLiteral("to scale in SAE axes")) ||
+                    f.caption.contains(QStringLiteral("raw reading"));
+    QCOMPARE(captions, int(carrying.size()) + 1);
+}
+
+void TestReport::histogramKeysCoverNoBar()
+{
+    // The small EDR histograms (three side by side) and the pedestrian one: the key of the
+    // marks lies under the plot, never over a bar, and names every mark's value.
+    for (const QString& path : {kIptm, kS8}) {
+        ReportOptions o;
+        o.run.samples = 2000;
+        o.pageSize = QPageSize::A4;
+        ReportWriter w(core::readCaseFile(path.toStdString()), o);
+        QByteArray pdf;
+        QVERIFY(w.renderPdf(&pdf));
+        const auto histograms = figuresOf<trajecta::render::HistogramFigure>(w.figures());
+        QVERIFY(!histograms.empty());
+        for (const auto& [page, h] : histograms) {
+            QVERIFY(!h->chart()->legend()->isVisible());
+            const QRectF key = h->keyRect(), plot = h->plotArea();
+            QVERIFY(!key.isEmpty());
+            QVERIFY2(key.top() >= plot.bottom(),
+                     qPrintable(QStringLiteral("key top %1, plot bottom %2")
+                                    .arg(key.top())
+                                    .arg(plot.bottom())));
+            QVERIFY(key.bottom() <= h->size().height() + 0.5);
+            const QStringList texts = h->keyTexts();
+            QCOMPARE(texts.size(), 6);
+            const trajecta::render::HistogramFigureData& d = h->data();
+            const QString p05 = QString::number(
+                trajecta::render::toDisplay(d.p05, d.dimension, h->units(), d.speedStyle), 'f', 2);
+            QVERIFY2(texts.contains(QStringLiteral("p05 ") + p05), qPrintable(texts.join('|')));
+        }
+    }
+}
+
+void TestReport::overlaysUsePrintPens()
+{
+    // Every dotted or dashed line of the EDR figures on paper is a print data pen (at least
+    // 0.75 pt, its pattern in points): the heat map's zero corridors and zero box, the
+    // diagram's zero boxes.
+    ReportOptions o;
+    o.run.samples = 500;
+    o.pageSize = QPageSize::A4;
+    ReportWriter w(core::readCaseFile(kIptm.toStdString()), o);
+    QByteArray pdf;
+    QVERIFY(w.renderPdf(&pdf));
+    const auto maps = figuresOf<trajecta::render::EdrHeatMapFigure>(w.figures());
+    const auto diagrams = figuresOf<trajecta::render::VehicleDiagramFigure>(w.figures());
+    QVERIFY(!maps.empty() && !diagrams.empty());
+    std::vector<std::shared_ptr<trajecta::render::Figure>> figures;
+    for (const auto& m : maps)
+        figures.push_back(m.second);
+    for (const auto& d : diagrams)
+        figures.push_back(d.second);
+    for (const auto& f : figures) {
+        QCOMPARE(f->style().minDataPt, trajecta::render::FigureStyle::print().minDataPt);
+        QVERIFY(f->style().minDataPt >= 0.75);
+        const auto [dashed, bad] = brokenPens(*f);
+        QVERIFY(dashed > 0);
+        QVERIFY2(bad.isEmpty(), qPrintable(bad.join(QStringLiteral(", "))));
+    }
 }
 
 void TestReport::exportFromMainWindow()

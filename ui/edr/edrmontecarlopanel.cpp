@@ -283,25 +283,7 @@ void EdrMonteCarloPanel::showSummary()
     const core::UnitSystem u = m_doc->unitSystem();
     m_reference->setSuffix(QLatin1Char(' ') +
                            render::unitLabel(core::Dimension::Speed, u, core::SpeedStyle::Road));
-    render::EdrSummaryData data;
-    for (std::size_t k = 0; k < live.recorders.size(); ++k) {
-        const core::EdrRecorderAnalysis& r = live.recorders[k];
-        if (r.status == core::EdrStatus::OnR0Line)
-            continue;
-        render::EdrSummaryData::Row row;
-        row.name = QString::fromStdString(r.name);
-        row.best = core::norm(r.chain.dvCg[static_cast<size_t>(r.vehicle - 1)]);
-        row.reading = core::norm(r.readingVehicle);
-        if (m_result && k < m_result->recorders.size() && m_result->recorders[k].montecarlo) {
-            const core::EdrDistribution& d =
-                (*m_result->recorders[k].montecarlo)[core::EdrOutput::DvCg];
-            row.p05 = d.p05;
-            row.p95 = d.p95;
-            row.min = d.min;
-            row.max = d.max;
-        }
-        data.rows.push_back(row);
-    }
+    render::EdrSummaryData data = render::EdrSummaryData::fromAnalysis(live, m_result.get());
     if (m_referenceBox->isChecked())
         data.reference = render::fromDisplay(m_reference->value(), core::Dimension::Speed, u,
                                              core::SpeedStyle::Road);

@@ -47,53 +47,9 @@ void VehicleDiagramView::refresh()
         update();
         return;
     }
-    const core::EdrAnalysis& a = m_doc->edrAnalysis();
-    const core::EdrVehicle& v = edr->vehicles[static_cast<size_t>(m_vehicle)];
-    d.vehicleName = v.name.empty() ? tr("Vehicle %1").arg(m_vehicle + 1).toStdString() : v.name;
-    d.outline = v.outline();
-    d.impulseCentroid = v.impulseCentroid();
-    d.r0Line = a.r0Lines[static_cast<size_t>(m_vehicle)];
-    // The PDOF of the selected recorder's estimate, else of the first that has one.
-    std::vector<int> order;
-    if (m_selected >= 0)
-        order.push_back(m_selected);
-    for (int k = 0; k < static_cast<int>(a.recorders.size()); ++k)
-        order.push_back(k);
-    for (int k : order) {
-        if (k >= static_cast<int>(a.recorders.size()))
-            continue;
-        const core::EdrRecorderAnalysis& r = a.recorders[static_cast<size_t>(k)];
-        if (r.status != core::EdrStatus::Ok && r.status != core::EdrStatus::Sideswipe)
-            continue;
-        const core::Vec2 dv = r.chain.dvCg[static_cast<size_t>(m_vehicle)];
-        const double n = core::norm(dv);
-        if (n > 0) {
-            d.pdof = core::Vec2{dv.x / n, dv.y / n};
-            if (r.vehicle == m_vehicle + 1)
-                d.r0Point = r.r0Point;
-            break;
-        }
-    }
-    for (int k = 0; k < static_cast<int>(edr->recorders.size()); ++k) {
-        const core::EdrRecorder& rec = edr->recorders[static_cast<size_t>(k)].recorder;
-        if (rec.vehicle != m_vehicle + 1)
-            continue;
-        render::VehicleDiagramData::Recorder r;
-        r.name = rec.name;
-        r.position = rec.position();
-        r.yaw = rec.mounting.yawSI();
-        r.mirrored = rec.mounting.mirrored;
-        if (k < static_cast<int>(a.recorders.size())) {
-            const core::EdrRecorderAnalysis& ra = a.recorders[static_cast<size_t>(k)];
-            r.zero = ra.zero;
-            r.inZeroBox = ra.zero && ra.zero->contains(r.position);
-            r.onR0Line = ra.status == core::EdrStatus::OnR0Line;
-        }
-        if (k == m_selected)
-            d.selected = static_cast<int>(d.recorders.size());
-        d.recorders.push_back(std::move(r));
-        m_caseIndex.push_back(k);
-    }
+    d = render::VehicleDiagramData::fromAnalysis(*edr, m_doc->edrAnalysis(), m_vehicle, m_selected);
+    for (const render::VehicleDiagramData::Recorder& r : d.recorders)
+        m_caseIndex.push_back(r.caseIndex);
     m_figure->setData(d, m_doc->unitSystem());
     update();
 }

@@ -5,7 +5,9 @@
 
 #include "edr/casemap.h"
 #include "render/edrheatmapfigure.h"
+#include "render/edrsummaryfigure.h"
 #include "render/histogramfigure.h"
+#include "render/vehiclediagramfigure.h"
 #include "report/reporttext.h"
 
 #include <cmath>
@@ -50,6 +52,25 @@ EdrSection::EdrSection(const core::EdrCase& edr, const core::EdrAnalysis* analys
     if (m_analysis) {
         prepareMaps();
         prepareHistograms();
+        prepareDiagrams();
+    }
+}
+
+void EdrSection::prepareDiagrams()
+{
+    // The figures of the EDR workspace, from the same builders: the report shows what the
+    // desktop shows for the same analysis.
+    for (int v = 0; v < 2; ++v) {
+        auto figure = std::make_shared<render::VehicleDiagramFigure>();
+        figure->setData(render::VehicleDiagramData::fromAnalysis(m_case, *m_analysis, v), m_units);
+        if (!figure->data().recorders.empty())
+            m_diagrams.emplace_back(v + 1, ReportFigure::of(figure));
+    }
+    const render::EdrSummaryData summary = render::EdrSummaryData::fromAnalysis(*m_analysis);
+    if (!summary.rows.empty()) {
+        auto figure = std::make_shared<render::EdrSummaryFigure>();
+        figure->setData(summary, m_units);
+        m_summaryChart = ReportFigure::of(figure);
     }
 }
 
@@ -76,6 +97,7 @@ void EdrSection::prepareHistograms()
             for (std::size_t k = 0; k < panels.size(); ++k)
                 panels[k]->paint(&p, QRectF(r.left() + double(k) * w, r.top(), w, r.height()));
         };
+        f.parts.assign(panels.begin(), panels.end());
         m_histograms.push_back(f);
     }
 }
@@ -214,9 +236,11 @@ void EdrSection::write(ReportLayout& l) const
         return;
     }
     vehicles(l);
+    diagrams(l);
     for (std::size_t k = 0; k < m_analysis->recorders.size(); ++k)
         recorder(l, k);
     pairs(l);
+    summaryChart(l);
     maps(l);
     warnings(l);
 }
@@ -409,6 +433,34 @@ void EdrSection::maps(ReportLayout& l) const
                      .arg(qs(m_case.vehicles[m.vehicle - 1].name))
                      .arg(qs(m.recorder)));
     }
+}
+
+void EdrSection::diagrams(ReportLayout& l) const
+{
+    for (const auto& [v, figure] : m_diagrams)
+        l.figure(figure,
+                 tr("Figure %1. Vehicle %2 (%3) to scale in SAE axes (x forward, y right): "
+                    "outline and axles; plus: the CG; diamond and arrow: the impulse centroid "
+                    "and the direction of the estimated CG delta-V (PDOF); each recorder with "
+                    "its longitudinal axis as mounted and its zero box (dashed); solid line: "
+                    "the R0 line, where no correction exists; cross: the R0 point.")
+                     .arg(l.nextFigureNumber())
+                     .arg(v)
+                     .arg(qs(m_case.vehicles[v - 1].name)),
+                 0.8);
+}
+
+void EdrSection::summaryChart(ReportLayout& l) const
+{
+    if (!m_summaryChart)
+        return;
+    l.subheading(tr("All recorders"));
+    l.figure(*m_summaryChart,
+             tr("Figure %1. |CG delta-V| of each recorder's vehicle as corrected from that "
+                "recorder: the best estimate (dot), the Monte Carlo's 5th to 95th percentile "
+                "(bar) and its minimum and maximum (whiskers) where it ran, and the module's "
+                "raw reading |\u0394v^A| before the correction (diamond).")
+                 .arg(l.nextFigureNumber()));
 }
 
 void EdrSection::warnings(ReportLayout& l) const

@@ -53,9 +53,12 @@ private:
     void monteCarlo(ReportLayout& l, const core::EdrRecorderAnalysis& r) const;
     void pairs(ReportLayout& l) const;
     void maps(ReportLayout& l) const;
+    void diagrams(ReportLayout& l) const;
+    void summaryChart(ReportLayout& l) const;
     void warnings(ReportLayout& l) const;
     void prepareMaps();
     void prepareHistograms();
+    void prepareDiagrams();
     /// "best (p05 – p95)" of one output, the Monte Carlo's range when it ran.
     QString withRange(double best, const core::EdrRecorderAnalysis& r, core::EdrOutput o) const;
 
@@ -75,6 +78,10 @@ private:
     /// Per recorder: its Monte Carlo histograms (Δv_x^CG, Δv_y^CG, closing speed) side by
     /// side, when its Monte Carlo accepted samples.
     std::vector<std::optional<ReportFigure>> m_histograms;
+    /// Each vehicle that carries a recorder to scale, with the desktop's diagram (vehicle
+    /// 1-based, figure), and the desktop's Monte Carlo summary chart.
+    std::vector<std::pair<int, ReportFigure>> m_diagrams;
+    std::optional<ReportFigure> m_summaryChart;
 };
 
 } // namespace trajecta::ui

@@ -27,6 +27,7 @@ ReportFigure ReportFigure::of(std::shared_ptr<render::Figure> figure)
     ReportFigure f;
     f.aspect = figure->preferredAspect();
     f.paint = [figure](QPainter& p, const QRectF& r) { figure->paint(&p, r); };
+    f.parts = {figure};
     return f;
 }
 
@@ -303,9 +304,10 @@ void ReportLayout::figure(const ReportFigure& fig, const QString& caption, doubl
     const QFont cf = font(8.5, false, true);
     const double ch = textHeight(caption, cf, m_body.width());
     ensure(h + ch + pt(6));
+    const QRectF r(m_body.left() + (m_body.width() - drawW) / 2.0 + mm(m_figureOffset), m_y, drawW,
+                   h);
+    m_placed.push_back({m_pageNumber, r, caption, fig.parts});
     if (drawing()) {
-        const QRectF r(m_body.left() + (m_body.width() - drawW) / 2.0 + mm(m_figureOffset), m_y,
-                       drawW, h);
         m_p->save();
         m_p->setClipRect(r);
         fig.paint(*m_p, r);

@@ -44,9 +44,21 @@ struct ReportTable {
 struct ReportFigure {
     double aspect = 0.5; ///< height / width
     std::function<void(QPainter&, const QRectF&)> paint;
+    /// The render-layer figures it paints (one, or the panels of a composite), so that the
+    /// report's structure can be read back without its pixels.
+    std::vector<std::shared_ptr<render::Figure>> parts;
 
     /// A figure of the render layer at its preferred aspect (its data already set).
     static ReportFigure of(std::shared_ptr<render::Figure> figure);
+};
+
+/// A figure as the layout placed it: its page (1, 2, ...), its rectangle on the page in
+/// device pixels, its caption and the render-layer figures it painted.
+struct PlacedFigure {
+    int page = 0;
+    QRectF rect;
+    QString caption;
+    std::vector<std::shared_ptr<render::Figure>> parts;
 };
 
 class ReportLayout {
@@ -103,6 +115,8 @@ public:
 
     /// Ends the last page (its waiting headings and its footer).
     void finish();
+    /// Every figure laid out so far, in reading order.
+    const std::vector<PlacedFigure>& placedFigures() const { return m_placed; }
 
 private:
     struct Pending {
@@ -143,6 +157,7 @@ private:
     int m_figures = 0;
     double m_figureOffset = 0.0; ///< mm
     std::vector<Pending> m_pending;
+    std::vector<PlacedFigure> m_placed;
 };
 
 } // namespace trajecta::ui

@@ -82,7 +82,9 @@ QByteArray xmpMetadata(const core::Case& c, const QString& fileName, const QStri
     w.writeTextElement(pdf, QStringLiteral("Keywords"), QStringLiteral("sha256:") + hash);
     w.writeEndElement();
     const QString xmpNs = QStringLiteral("http://ns.adobe.com/xap/1.0/");
-    const QString date = now.toString(Qt::ISODate);
+    // In UTC with its "Z", as Qt writes the information dictionary's CreationDate: a local
+    // time without an offset would not agree with it outside UTC.
+    const QString date = now.toUTC().toString(Qt::ISODate);
     description(xmpNs, QStringLiteral("xmp"));
     w.writeTextElement(xmpNs, QStringLiteral("CreatorTool"),
                        QStringLiteral("Trajecta " TRAJECTA_VERSION));
@@ -130,6 +132,7 @@ struct ReportWriter::Impl {
     std::unique_ptr<PedestrianSection> pedestrian;
     std::unique_ptr<EdrSection> edr;
     std::unique_ptr<ReportAppendix> appendix;
+    std::vector<PlacedFigure> placed; ///< of the last render
 
     void titleBlock(ReportLayout& l) const;
     void summary(ReportLayout& l) const;
@@ -257,6 +260,11 @@ ReportWriter::~ReportWriter()
     delete m_impl;
 }
 
+std::vector<PlacedFigure> ReportWriter::figures() const
+{
+    return m_impl->placed;
+}
+
 int ReportWriter::render(QPagedPaintDevice* device)
 {
     const QString left = m_impl->options.caseFileName;
@@ -281,6 +289,7 @@ int ReportWriter::render(QPagedPaintDevice* device)
     m_impl->layout(l);
     l.finish();
     painter.end();
+    m_impl->placed = l.placedFigures();
     return l.pages();
 }
 

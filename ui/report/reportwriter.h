@@ -15,6 +15,7 @@
 #include "analysis/caseanalysis.h"
 #include "casefile/casefile.h"
 #include "output/runoptions.h"
+#include "report/reportlayout.h"
 
 #include <QCoreApplication>
 #include <QDateTime>
@@ -80,6 +81,8 @@ public:
 
     /// SHA-256 (hex) of the case text the appendix shows (the case file's bytes).
     QString caseHash() const;
+    /// The figures of the last render(), in reading order, with their pages (empty before).
+    std::vector<PlacedFigure> figures() const;
 
 private:
     void prepare();
