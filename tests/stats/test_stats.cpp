@@ -136,9 +136,16 @@ void TestStats::seedingRule()
         for (auto& w : lanes[l].s)
             w = splitmix64(x);
     }
-    RandomStream r(seed, chunk);
-    for (int i = 0; i < 1000; ++i)
-        QCOMPARE(r.uniform(), lanes[i % 4].next());
+    // 10^5 numbers (several hundred buffers), one by one and by fill().
+    RandomStream r(seed, chunk), byFill(seed, chunk);
+    std::vector<double> filled(100000);
+    filled[0] = byFill.uniform(); // fill() then starts inside a buffer
+    byFill.fill(filled.data() + 1, filled.size() - 1);
+    for (std::size_t i = 0; i < filled.size(); ++i) {
+        const double want = lanes[i % 4].next();
+        QCOMPARE(r.uniform(), want);
+        QCOMPARE(filled[i], want);
+    }
     // Another chunk, another stream; the same chunk later, the same stream.
     RandomStream a(seed, chunk), b(seed, chunk + 1), again(seed, chunk);
     const double first = a.uniform();
