@@ -10,6 +10,7 @@
 #include "casefile/casefile.h"
 #include "clirunner.h"
 #include "output/diagnostictext.h"
+#include "testfiles.h"
 #include "units/units.h"
 
 #include <nlohmann/json.hpp>
@@ -23,20 +24,10 @@ using namespace trajecta::core;
 using nlohmann::json;
 using trajecta::testing::runCli;
 
+using trajecta::testing::example;
+using trajecta::testing::exampleJson;
+
 namespace {
-
-QString example(const char* name)
-{
-    return QStringLiteral(TRAJECTA_EXAMPLES_DIR) + "/" + name;
-}
-
-json exampleJson(const char* name)
-{
-    QFile f(example(name));
-    if (!f.open(QIODevice::ReadOnly))
-        return json::object();
-    return json::parse(f.readAll().toStdString());
-}
 
 /// S8 without its fit (each analysis then takes milliseconds).
 json s8WithoutFit()

@@ -7,6 +7,7 @@
 // thread counts); the conventions (help COMMAND, COMMAND --help, "--", "-o -", write errors
 // on stdout and on a full disk that keep the previous file) and the start-up without Qt.
 #include "clirunner.h"
+#include "testfiles.h"
 #include "units/units.h"
 
 #include <QDir>
@@ -27,23 +28,10 @@ using trajecta::core::toSI;
 using trajecta::testing::CliRun;
 using trajecta::testing::runCli;
 
+using trajecta::testing::example;
+using trajecta::testing::writeFile;
+
 namespace {
-
-QString example(const char* name)
-{
-    return QStringLiteral(TRAJECTA_EXAMPLES_DIR) + "/" + name;
-}
-
-/// Writes `text` as `name` into `dir` and returns its path.
-QString writeFile(const QTemporaryDir& dir, const QString& name, const std::string& text)
-{
-    const QString path = dir.filePath(name);
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return {};
-    f.write(QByteArray::fromStdString(text));
-    return path;
-}
 
 json s8Json()
 {

@@ -7,6 +7,7 @@
 // momentum delta-V check; the skid-to-impact speed of a vaulted rider (`pedestrian.skid`).
 #include "casefile/casefile.h"
 #include "clirunner.h"
+#include "testfiles.h"
 #include "units/units.h"
 
 #include <QTemporaryDir>
@@ -21,23 +22,13 @@ using trajecta::core::fromSI;
 using trajecta::core::kStandardGravity;
 using trajecta::core::toSI;
 
+using trajecta::testing::example;
+using trajecta::testing::exampleJson;
+
 namespace {
 
 using Run = trajecta::testing::CliRun;
 using trajecta::testing::runCli;
-
-QString example(const char* name)
-{
-    return QStringLiteral(TRAJECTA_EXAMPLES_DIR) + "/" + name;
-}
-
-json exampleJson(const char* name)
-{
-    QFile f(example(name));
-    if (!f.open(QIODevice::ReadOnly))
-        return json::object();
-    return json::parse(f.readAll().toStdString());
-}
 
 /// The published S8 wrap case without its fit (the fit is not what these tests are about,
 /// and it would make each run slower).

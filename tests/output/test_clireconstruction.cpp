@@ -5,6 +5,7 @@
 // "fit", "solve", "typeI", "uncertainty" and their warnings, from the published example
 // and from a solve case, as users run it.
 #include "clirunner.h"
+#include "testfiles.h"
 #include "units/units.h"
 
 #include <QTemporaryDir>
@@ -16,12 +17,9 @@ using nlohmann::json;
 using trajecta::testing::CliRun;
 using trajecta::testing::runCli;
 
-namespace {
+using trajecta::testing::example;
 
-QString example(const char* name)
-{
-    return QStringLiteral(TRAJECTA_EXAMPLES_DIR) + "/" + name;
-}
+namespace {
 
 const char* const kSolveCase = R"({
   "trajecta": 1,

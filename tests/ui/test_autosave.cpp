@@ -12,6 +12,8 @@
 #include "panels/tableactions.h"
 #include "report/reportwriter.h"
 
+#include "testfiles.h"
+
 #include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
@@ -35,6 +37,8 @@
 
 using namespace trajecta;
 
+using trajecta::testing::example;
+
 namespace {
 
 QByteArray readAll(const QString& path)
@@ -48,11 +52,6 @@ void writeRaw(const QString& path, const QByteArray& bytes)
     QFile f(path);
     QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
     QCOMPARE(f.write(bytes), bytes.size());
-}
-
-QString example(const char* name)
-{
-    return QStringLiteral(TRAJECTA_EXAMPLES_DIR "/") + QLatin1String(name);
 }
 
 /// Clicks the button `button` of the first visible top-level widget named `box`, as soon as
