@@ -861,6 +861,10 @@
         <source>a pulse time</source>
         <translation>ein Zeitpunkt des Pulses</translation>
     </message>
+    <message>
+        <source>the MacInnis yaw-inertia factor</source>
+        <translation>der Gierträgheitsfaktor nach MacInnis</translation>
+    </message>
 </context>
 <context>
     <name>QuantitySpinBox</name>

@@ -861,6 +861,10 @@
         <source>a pulse time</source>
         <translation>un instante del pulso</translation>
     </message>
+    <message>
+        <source>the MacInnis yaw-inertia factor</source>
+        <translation>el factor de inercia de guiñada de MacInnis</translation>
+    </message>
 </context>
 <context>
     <name>QuantitySpinBox</name>
