@@ -61,8 +61,12 @@ if(TRAJECTA_BUILD_GUI)
   trajecta_add_test(test_mainwindow SOURCES ui/test_mainwindow.cpp LIBS Trajecta::Ui)
   # Fit and finish: window size, typed units, stale state, legibility, files, export.
   trajecta_add_test(test_finish SOURCES ui/test_finish.cpp LIBS Trajecta::Ui)
-  # The EDR workspace: diagram drags, live maps, Monte Carlo, pulse import.
+  # The EDR workspace: diagram drags, live maps, Monte Carlo, pulse import; every bundled
+  # example from File > Open Example against `trajecta-cli run` on the file.
   trajecta_add_test(test_edrworkspace SOURCES ui/test_edrworkspace.cpp LIBS Trajecta::Ui)
+  target_compile_definitions(test_edrworkspace PRIVATE
+    TRAJECTA_CLI_PATH="$<TARGET_FILE:trajecta-cli>")
+  add_dependencies(test_edrworkspace trajecta-cli)
   # The figure layer (render/) offscreen, and the interactive views over its figures.
   trajecta_add_test(test_figures SOURCES render/test_figures.cpp LIBS Trajecta::Render)
   trajecta_add_test(test_figureviews SOURCES render/test_figureviews.cpp LIBS Trajecta::Ui)

@@ -45,6 +45,16 @@ struct EdrCaseRecorder {
     std::optional<EdrCorridorSpec> corridor;
 };
 
+/// `known`: true values known from elsewhere (a crash test's instruments at vehicle 1's
+/// CG), drawn on the Monte Carlo's figures beside the estimates. No result depends on them;
+/// the case keeps them so that a comparison with the truth can be shown again.
+struct EdrKnownValues {
+    std::optional<Quantity> dvCgX, dvCgY; ///< `dv1_cg_x`, `dv1_cg_y`: vehicle 1, its axes
+    std::optional<Quantity> closingSpeed; ///< `closing_speed`, >= 0
+    std::optional<Quantity> dvCg;         ///< `dv1_cg`: |dv^CG| of vehicle 1 (reference line)
+    bool empty() const { return !dvCgX && !dvCgY && !closingSpeed && !dvCg; }
+};
+
 /// `montecarlo`.
 struct EdrMonteCarloSpec {
     std::optional<std::size_t> samples;
@@ -60,6 +70,7 @@ struct EdrCase {
     std::vector<EdrCaseRecorder> recorders;
     std::optional<EdrCorridorSpec> corridor;
     std::optional<EdrMonteCarloSpec> montecarlo;
+    EdrKnownValues known; ///< `known`; empty when the case has none
 
     /// Restitution best estimate, 0 when not given.
     double restitutionSI() const { return restitution ? restitution->si() : 0.0; }

@@ -35,6 +35,12 @@ EdrMapsPanel::EdrMapsPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent)
     m_modification = new QComboBox;
     m_modification->setObjectName(QStringLiteral("MapModification"));
     m_modification->setAccessibleName(tr("Recorder model"));
+    // Sized by a few words, not by their longest entry (a German preset name made the
+    // workspace wider than a 1366 px screen); the list shows every entry whole.
+    for (QComboBox* box : {m_scenario, m_modification}) {
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(14);
+    }
     m_modification->addItem(tr("Reading exact"), int(core::EdrMapModification::None));
     m_modification->addItem(tr("Threshold and offset"),
                             int(core::EdrMapModification::ThresholdOffset));

@@ -3,6 +3,7 @@
 
 #include "edr/edrmontecarlopanel.h"
 
+#include "casefile/edrsection.h"
 #include "document/casedocument.h"
 #include "render/displayunits.h"
 #include "views/histogramview.h"
@@ -18,6 +19,7 @@
 #include <QThread>
 #include <QVBoxLayout>
 
+#include <cmath>
 #include <exception>
 
 namespace trajecta::ui {
@@ -25,7 +27,23 @@ namespace trajecta::ui {
 namespace {
 constexpr core::EdrOutput kOutputs[3] = {core::EdrOutput::DvCgX, core::EdrOutput::DvCgY,
                                          core::EdrOutput::ClosingSpeed};
+
+/// The case as the Monte Carlo sees it: everything but the known true values, which no
+/// result depends on (an edit of them keeps the results).
+std::string monteCarloInputs(const core::EdrCase& edr)
+{
+    core::EdrCase c = edr;
+    c.known = {};
+    return core::edrCaseToJson(c).dump();
 }
+
+/// The known values of the case, in the order of the panel's fields: Δv_x^CG, Δv_y^CG,
+/// closing speed, reference |Δv^CG|.
+std::array<std::optional<core::Quantity>*, 4> knownFields(core::EdrKnownValues& k)
+{
+    return {&k.dvCgX, &k.dvCgY, &k.closingSpeed, &k.dvCg};
+}
+} // namespace
 
 EdrSummaryView::EdrSummaryView(QWidget* parent)
     : FigureView(std::make_unique<render::EdrSummaryFigure>(), parent)
@@ -74,32 +92,38 @@ EdrMonteCarloPanel::EdrMonteCarloPanel(CaseDocument* doc, QWidget* parent)
         m_known[k]->setRange(-500, 500);
         m_known[k]->setDecimals(2);
         m_known[k]->setEnabled(false);
+        m_known[k]->setKeyboardTracking(false);
         // One known value per row: the panel stays narrow enough for its dock.
         known->addWidget(m_knownBoxes[k], k, 0);
         known->addWidget(m_known[k], k, 1);
         connect(m_knownBoxes[k], &QCheckBox::toggled, m_known[k], &QWidget::setEnabled);
-        connect(m_knownBoxes[k], &QCheckBox::toggled, this, &EdrMonteCarloPanel::showRecorder);
-        connect(m_known[k], &QDoubleSpinBox::valueChanged, this, &EdrMonteCarloPanel::showRecorder);
+        connect(m_knownBoxes[k], &QCheckBox::toggled, this, &EdrMonteCarloPanel::editKnown);
+        connect(m_known[k], &QDoubleSpinBox::valueChanged, this, &EdrMonteCarloPanel::editKnown);
     }
+    for (int k = 0; k < 2; ++k)
+        m_knownBoxes[k]->setToolTip(tr("Vehicle 1's, at its CG: marked on the histograms of "
+                                       "vehicle 1's recorders. Saved in the case."));
     m_referenceBox = new QCheckBox(tr("Reference |\u0394v^CG|"));
     m_reference = new QDoubleSpinBox;
     m_reference->setRange(0, 500);
     m_reference->setDecimals(2);
     m_reference->setEnabled(false);
+    m_reference->setKeyboardTracking(false);
     known->addWidget(m_referenceBox, 3, 0);
     known->addWidget(m_reference, 3, 1);
     connect(m_referenceBox, &QCheckBox::toggled, m_reference, &QWidget::setEnabled);
-    connect(m_referenceBox, &QCheckBox::toggled, this, &EdrMonteCarloPanel::showSummary);
-    connect(m_reference, &QDoubleSpinBox::valueChanged, this, &EdrMonteCarloPanel::showSummary);
+    connect(m_referenceBox, &QCheckBox::toggled, this, &EdrMonteCarloPanel::editKnown);
+    connect(m_reference, &QDoubleSpinBox::valueChanged, this, &EdrMonteCarloPanel::editKnown);
 
     auto* histograms = new QGridLayout;
     for (int k = 0; k < 3; ++k) {
         m_histograms[k] = new HistogramView;
-        m_histograms[k]->setMinimumSize(220, 170);
+        // Two columns of 180 px keep the panel inside a 1366 px window beside the others.
+        m_histograms[k]->setMinimumSize(180, 170);
         histograms->addWidget(m_histograms[k], k / 2, k % 2);
     }
     m_summary = new EdrSummaryView;
-    m_summary->setMinimumSize(220, 170);
+    m_summary->setMinimumSize(180, 170);
     histograms->addWidget(m_summary, 1, 1);
 
     auto* layout = new QVBoxLayout(this);
@@ -119,6 +143,14 @@ EdrMonteCarloPanel::EdrMonteCarloPanel(CaseDocument* doc, QWidget* parent)
     connect(this, &EdrMonteCarloPanel::progress, this,
             [this](double f) { m_bar->setValue(static_cast<int>(f * 1000)); });
     const auto edited = [this] {
+        showKnown();
+        // The known true values alone changed: the results still hold, only the marks move.
+        const auto* current = m_doc->edr();
+        if ((m_result || m_running) && current && monteCarloInputs(*current) == m_runInputs) {
+            showRecorder();
+            showSummary();
+            return;
+        }
         ++m_edit;
         if (m_result)
             m_status->setText(tr("The case changed since the last run: run the Monte Carlo "
@@ -136,9 +168,11 @@ EdrMonteCarloPanel::EdrMonteCarloPanel(CaseDocument* doc, QWidget* parent)
     connect(m_doc, &CaseDocument::edrChanged, this, edited);
     connect(m_doc, &CaseDocument::caseReset, this, edited);
     connect(m_doc, &CaseDocument::unitSystemChanged, this, [this] {
+        showKnown();
         showRecorder();
         showSummary();
     });
+    showKnown();
     rebuildRecorders();
     showSummary();
 }
@@ -180,6 +214,7 @@ bool EdrMonteCarloPanel::start()
     auto cancel = m_cancel;
     EdrMonteCarloPanel* self = this;
     core::EdrCase c = *edr;
+    m_runInputs = monteCarloInputs(c);
     // A case without a `montecarlo` block samples with the defaults (the rule table's).
     if (!c.montecarlo)
         c.montecarlo.emplace();
@@ -265,11 +300,13 @@ void EdrMonteCarloPanel::showRecorder()
     if (m_result && k >= 0 && k < static_cast<int>(m_result->recorders.size()) &&
         m_result->recorders[static_cast<size_t>(k)].montecarlo)
         mc = &*m_result->recorders[static_cast<size_t>(k)].montecarlo;
+    // The known components are vehicle 1's: not marked on a vehicle-2 recorder's histograms.
+    const bool vehicle1 = mc && m_result->recorders[static_cast<size_t>(k)].vehicle == 1;
     for (int i = 0; i < 3; ++i) {
         render::HistogramFigureData d;
         if (mc) {
             d = render::HistogramFigureData::fromEdr(*mc, kOutputs[i]);
-            if (m_knownBoxes[i]->isChecked())
+            if (m_knownBoxes[i]->isChecked() && (i == 2 || vehicle1))
                 d.trueValue = render::fromDisplay(m_known[i]->value(), core::Dimension::Speed, u,
                                                   core::SpeedStyle::Road);
         }
@@ -288,6 +325,70 @@ void EdrMonteCarloPanel::showSummary()
         data.reference = render::fromDisplay(m_reference->value(), core::Dimension::Speed, u,
                                              core::SpeedStyle::Road);
     m_summary->setData(data, u);
+}
+
+} // namespace trajecta::ui
+
+namespace trajecta::ui {
+
+void EdrMonteCarloPanel::showKnown()
+{
+    const core::EdrCase* edr = m_doc->edr();
+    core::EdrKnownValues known = edr ? edr->known : core::EdrKnownValues{};
+    const core::UnitSystem u = m_doc->unitSystem();
+    const auto speed = [u](double si) {
+        return render::toDisplay(si, core::Dimension::Speed, u, core::SpeedStyle::Road);
+    };
+    // The core's limits (a delta-V within +-100 m/s), in the display unit.
+    const double limit = speed(100.0);
+    const std::array<QCheckBox*, 4> boxes{m_knownBoxes[0], m_knownBoxes[1], m_knownBoxes[2],
+                                          m_referenceBox};
+    const std::array<QDoubleSpinBox*, 4> spins{m_known[0], m_known[1], m_known[2], m_reference};
+    const auto fields = knownFields(known);
+    m_showingKnown = true;
+    for (std::size_t i = 0; i < 4; ++i) {
+        const QSignalBlocker b1(boxes[i]), b2(spins[i]);
+        spins[i]->setRange(i < 2 ? -limit : 0.0, limit);
+        boxes[i]->setChecked(fields[i]->has_value());
+        spins[i]->setEnabled(fields[i]->has_value());
+        if (*fields[i])
+            spins[i]->setValue(speed((*fields[i])->si));
+    }
+    m_showingKnown = false;
+}
+
+void EdrMonteCarloPanel::editKnown()
+{
+    const core::EdrCase* edr = m_doc->edr();
+    if (!edr || m_showingKnown)
+        return;
+    const core::UnitSystem u = m_doc->unitSystem();
+    const std::string unit =
+        render::unitLabel(core::Dimension::Speed, u, core::SpeedStyle::Road).toStdString();
+    const std::array<QCheckBox*, 4> boxes{m_knownBoxes[0], m_knownBoxes[1], m_knownBoxes[2],
+                                          m_referenceBox};
+    const std::array<QDoubleSpinBox*, 4> spins{m_known[0], m_known[1], m_known[2], m_reference};
+    core::EdrCase c = *edr;
+    const auto fields = knownFields(c.known);
+    for (std::size_t i = 0; i < 4; ++i) {
+        std::optional<core::Quantity>& q = *fields[i];
+        if (!boxes[i]->isChecked()) {
+            q.reset();
+            continue;
+        }
+        const double shown = spins[i]->value();
+        // A value the field shows as it was written stays as written (its unit and digits).
+        if (q &&
+            std::abs(render::toDisplay(q->si, core::Dimension::Speed, u, core::SpeedStyle::Road) -
+                     shown) < 0.5 * std::pow(10.0, -spins[i]->decimals()))
+            continue;
+        q = core::Quantity::fromSI(
+            render::fromDisplay(shown, core::Dimension::Speed, u, core::SpeedStyle::Road),
+            core::Dimension::Speed, unit);
+    }
+    if (core::edrCaseToJson(c).dump() == core::edrCaseToJson(*edr).dump())
+        return; // nothing changed (a field refilled, a value re-entered as it was)
+    m_doc->setEdr(c, tr("Edit known true values"));
 }
 
 } // namespace trajecta::ui

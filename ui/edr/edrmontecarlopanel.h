@@ -18,6 +18,7 @@
 
 #include <atomic>
 #include <memory>
+#include <string>
 
 class QCheckBox;
 class QComboBox;
@@ -75,6 +76,10 @@ private:
     void showRecorder();
     void showSummary();
     void rebuildRecorders();
+    /// The case's known true values (edr/case.h) into the fields, and an edit of a field
+    /// into the case as one undo step.
+    void showKnown();
+    void editKnown();
 
     CaseDocument* m_doc;
     QPushButton* m_run;
@@ -94,7 +99,9 @@ private:
     std::shared_ptr<const core::EdrAnalysis> m_result;
     bool m_running = false;
     bool m_cancelled = false;
-    quint64 m_edit = 0; ///< counts the EDR edits, to tell a stale result
+    quint64 m_edit = 0;          ///< counts the EDR edits, to tell a stale result
+    std::string m_runInputs;     ///< the case the last run sampled, known values left out
+    bool m_showingKnown = false; ///< showKnown() is filling the fields
 };
 
 } // namespace trajecta::ui
