@@ -91,11 +91,16 @@ FitPanel::FitPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent), m_doc(
     m_progress->setRange(0, 1000);
     m_progress->setTextVisible(false);
     m_progress->setAccessibleName(tr("Fit progress"));
+    // Run, cancel and progress on one row, the result's button under them: one row of four
+    // would size the dock by its labels (in German 520 px), too wide beside the others.
     buttons->addWidget(m_run);
     buttons->addWidget(m_stop);
     buttons->addWidget(m_progress, 1);
-    buttons->addWidget(m_apply);
     layout->addLayout(buttons);
+    auto* applyRow = new QHBoxLayout;
+    applyRow->addStretch(1);
+    applyRow->addWidget(m_apply);
+    layout->addLayout(applyRow);
     connect(m_run, &QPushButton::clicked, this, &FitPanel::runFit);
     connect(m_stop, &QPushButton::clicked, this, &FitPanel::cancelFit);
     connect(m_apply, &QPushButton::clicked, this, &FitPanel::applyFit);

@@ -17,6 +17,11 @@ PlotsPanel::PlotsPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent)
     grid->setContentsMargins(0, 0, 0, 0);
     m_throw = new ThrowPlot(doc, this);
     m_time = new TimePlot(doc, this);
+    // Two plots side by side in a centre that leaves room for both docks on a 1366-px
+    // laptop: narrower than a figure's usual minimum, still legible (ticks and legend are
+    // laid out for it by the figure layer).
+    for (QWidget* plot : {static_cast<QWidget*>(m_throw), static_cast<QWidget*>(m_time)})
+        plot->setMinimumSize(260, 220);
     auto* throwReadout = new QLabel(tr("Move the cursor over a plot for a readout."), this);
     auto* timeReadout = new QLabel(this);
     for (QLabel* l : {throwReadout, timeReadout}) {

@@ -105,11 +105,16 @@ SolvePanel::SolvePanel(CaseDocument* doc, QWidget* parent) : QWidget(parent), m_
     m_progress->setRange(0, 1000);
     m_progress->setTextVisible(false);
     m_progress->setAccessibleName(tr("Solve progress"));
+    // Run, cancel and progress on one row, the result's button under them: one row of four
+    // would size the dock by its labels (in German 520 px), too wide beside the others.
     buttons->addWidget(m_run);
     buttons->addWidget(m_stop);
     buttons->addWidget(m_progress, 1);
-    buttons->addWidget(m_apply);
     layout->addLayout(buttons);
+    auto* applyRow = new QHBoxLayout;
+    applyRow->addStretch(1);
+    applyRow->addWidget(m_apply);
+    layout->addLayout(applyRow);
     m_result = new QLabel(this);
     m_result->setWordWrap(true);
     m_result->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -159,7 +164,16 @@ SolvePanel::Mode SolvePanel::mode() const
 
 void SolvePanel::refreshUnits()
 {
+    // A typed target may differ from the case's (it is written at the next solve): the box
+    // keeps its physical value and shows it in the new unit.
+    // A box that still shows the case's target is refilled from the case at full precision.
+    const bool typed = !showsValue(m_target->value(), m_targetPrefill, kL, m_boxUnits);
+    const double targetSI = fromDisplay(m_target->value(), kL, m_boxUnits);
     modeChanged();
+    if (typed) {
+        const QSignalBlocker b(m_target);
+        m_target->setValue(toDisplay(targetSI, kL, m_boxUnits));
+    }
     if (m_doc->hasFullAnalysis())
         analysisFinished();
 }
@@ -199,6 +213,8 @@ void SolvePanel::modeChanged()
     else if (measured)
         si = measured->si();
     const QSignalBlocker b(m_target), b2(m_edr), b3(m_rest);
+    m_boxUnits = units;
+    m_targetPrefill = si;
     m_target->setValue(toDisplay(si, kL, units));
     m_edr->setValue(toDisplay(m_doc->inputSI("vc0"), kV, units));
     const auto& poiSpec = m_doc->pedestrian().impactPoint;

@@ -10,6 +10,8 @@
 // document's worker thread: the solve, its Monte Carlo interval and the impact point are
 // that analysis' stages, the numbers `trajecta-cli run` prints.
 
+#include "units/units.h"
+
 #include <QWidget>
 
 #include <cmath>
@@ -85,6 +87,10 @@ private:
     QLabel* m_result;
     bool m_running = false; ///< this panel asked for the running analysis
     double m_speed = std::nan("");
+    /// The unit system the boxes show their values in: a unit switch converts a typed
+    /// target from it, so that the box keeps the same physical value.
+    core::UnitSystem m_boxUnits = core::UnitSystem::Imperial;
+    double m_targetPrefill = std::nan(""); ///< the target modeChanged() showed, SI
 };
 
 } // namespace trajecta::ui
