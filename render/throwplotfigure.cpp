@@ -9,7 +9,10 @@
 #include "render/displayunits.h"
 
 #include <QAreaSeries>
+#include <QFontMetricsF>
+#include <QGraphicsLayout>
 #include <QLineSeries>
+#include <QPainter>
 #include <QScatterSeries>
 #include <QValueAxis>
 
@@ -66,7 +69,8 @@ ThrowPlotFigure::ThrowPlotFigure(const FigureStyle& style)
     m_band = new QAreaSeries(m_bandHi, m_bandLo);
     m_bandLo->setParent(m_band);
     m_bandHi->setParent(m_band);
-    m_band->setName(tr("Han-Brach 5\u2013" "95 % band"));
+    m_band->setName(tr("Han-Brach 5\u2013"
+                       "95 % band"));
     addSeries(m_band, QColor(0x29, 0x80, 0xb9, 50), Stroke::Area);
     for (const TypeOneLine& t : kTypeOne) {
         auto* s = new QLineSeries;
@@ -92,8 +96,14 @@ ThrowPlotFigure::ThrowPlotFigure(const FigureStyle& style)
         s->attachAxis(m_x);
         s->attachAxis(m_y);
     }
-    // The legend sits in the plot's empty upper-left corner (the curves rise to the right),
-    // so that the plot keeps its width in a narrow window.
+    // The legend is a strip under the plot that the figure draws itself (drawLegend): an
+    // inset box covered a third of a narrow plot, and Qt's own legend cannot wrap its
+    // entries into rows where the figure puts it.
+    chart()->legend()->setVisible(false);
+    m_legend = {{m_hanBrach, m_hanBrach->name()},     {m_band, m_band->name()},
+                {m_current, m_current->name()},       {m_measured, m_measured->name()},
+                {m_solvedLine, m_solvedLine->name()}, {m_typeOne[0], tr("Wood min / max")},
+                {m_typeOne[1], m_typeOne[1]->name()}, {m_typeOne[3], tr("Searle min / max")}};
 }
 
 ThrowPlotFigure::~ThrowPlotFigure() = default;
@@ -155,15 +165,15 @@ void ThrowPlotFigure::setData(const PedestrianFigureData& data, core::UnitSystem
         if (std::isfinite(in.fp) && in.fp > 0.0 && std::isfinite(in.g) && in.g > 0.0) {
             const double vHi =
                 std::isfinite(in.vc0) && in.vc0 > 1.0 ? std::max(2.0 * in.vc0, 5.0) : 30.0;
-            setStableRange(m_x, 0.0, toDisplay(vHi, V, units));
+            setRange(m_x, 0.0, toDisplay(vHi, V, units));
             fillTypeOne(in, 0.5, vHi);
             double yMax = 1.0;
             for (QLineSeries* series : m_typeOne)
                 for (const QPointF& pt : series->points())
                     yMax = std::max(yMax, pt.y());
-            setStableRange(m_y, 0.0, yMax * 1.1);
+            setRange(m_y, 0.0, yMax * 1.1);
         }
-        updateLegend();
+        layoutLegendAndTicks();
         return;
     }
     setMessage(QString());
@@ -179,15 +189,15 @@ void ThrowPlotFigure::setData(const PedestrianFigureData& data, core::UnitSystem
     if (vHi <= vLo)
         vHi = vLo * 2.0;
     // The curves fill the axis as shown (which is kept steady during a drag).
-    setStableRange(m_x, toDisplay(vLo, V, units), toDisplay(vHi, V, units));
+    setRange(m_x, toDisplay(vLo, V, units), toDisplay(vHi, V, units));
     vLo = std::max({vMinModel * 1.001, fromDisplay(m_x->min(), V, units), 0.1});
     vHi = std::max(vLo * 1.01, fromDisplay(m_x->max(), V, units));
 
     double yMax = fillBand(data, vLo, vHi);
     fillTypeOne(data.inputs, vLo, vHi);
     yMax = std::max(yMax, fillMarks(data, vLo));
-    setStableRange(m_y, 0.0, std::max(1.0, yMax * 1.1));
-    updateLegend();
+    setRange(m_y, 0.0, std::max(1.0, yMax * 1.1));
+    layoutLegendAndTicks();
 }
 
 void ThrowPlotFigure::computeSolved(const PedestrianFigureData& data, double vMinModel)
@@ -291,6 +301,173 @@ double ThrowPlotFigure::fillMarks(const PedestrianFigureData& data, double vLo)
         m_solvedLine->clear();
     }
     return ly(*measuredSp);
+}
+
+namespace {
+bool hasPoints(QAbstractSeries* s)
+{
+    if (auto* area = qobject_cast<QAreaSeries*>(s))
+        return area->upperSeries() && area->upperSeries()->count() > 0;
+    auto* xy = qobject_cast<QXYSeries*>(s);
+    return xy && xy->count() > 0;
+}
+
+/// The next 1-2-5 step above `step`.
+double coarserStep(double step)
+{
+    const double decade = std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+    const double m = step / decade;
+    return (m < 1.5 ? 2.0 : m < 3.5 ? 5.0 : 10.0) * decade;
+}
+
+// The legend's geometry in points: a line sample, the gap before its label, the space
+// between entries in a row, and the padding inside the box.
+constexpr double kSamplePt = 16.0, kGapPt = 3.0, kSpacingPt = 9.0, kPadPt = 3.0;
+} // namespace
+
+void ThrowPlotFigure::relayout()
+{
+    ChartFigure::relayout();
+    layoutLegendAndTicks();
+}
+
+void ThrowPlotFigure::draw(QPainter* p)
+{
+    ChartFigure::draw(p);
+    drawLegend(p);
+}
+
+void ThrowPlotFigure::layoutLegendAndTicks()
+{
+    const FigureStyle& st = style();
+    const QFontMetricsF fm(st.font(st.smallPt, unitsPerPoint()));
+    const double rowHeight = fm.height() * 1.3, pad = pt(kPadPt), margin = pt(3);
+    const double width = size().width() - 2 * margin;
+    m_entryRects.assign(m_legend.size(), QRectF());
+    double x = pad, y = pad, widest = 0.0;
+    int rows = 0;
+    for (size_t i = 0; i < m_legend.size(); ++i) {
+        if (!hasPoints(m_legend[i].series))
+            continue;
+        const double w = pt(kSamplePt + kGapPt) + fm.horizontalAdvance(m_legend[i].label);
+        if (rows == 0) {
+            rows = 1;
+        } else if (x > pad && x + w > width - pad) { // a new row when this one is full
+            x = pad;
+            y += rowHeight;
+            ++rows;
+        }
+        m_entryRects[i] = QRectF(margin + x, y, w, rowHeight);
+        widest = std::max(widest, x + w + pad);
+        x += w + pt(kSpacingPt);
+    }
+    const double height = rows > 0 ? rows * rowHeight + 2 * pad : 0.0;
+    const double top = size().height() - margin - height;
+    for (QRectF& r : m_entryRects)
+        if (!r.isNull())
+            r.translate(0.0, top);
+    m_legendRect = rows > 0 ? QRectF(margin, top, std::min(width, widest), height) : QRectF();
+    // The chart keeps the strip free: the x axis and its title end above it.
+    const int m = int(pt(3));
+    const QMargins margins(m, m, m, m + (rows > 0 ? int(std::ceil(height + pt(2))) : 0));
+    if (chart()->margins() != margins)
+        chart()->setMargins(margins);
+    chart()->layout()->activate();
+    const QRectF plot = chart()->plotArea();
+    fitTicks(m_x, plot.width(), true);
+    fitTicks(m_y, plot.height(), false);
+}
+
+void ThrowPlotFigure::setRange(QValueAxis* axis, double lo, double hi)
+{
+    // A wider range at the old interval of dynamic ticks would make thousands of ticks (a
+    // typed 99999 ft/s): the interval is coarsened for the new range first, and fitTicks
+    // refines it.
+    if (axis->tickType() == QValueAxis::TicksDynamic && std::isfinite(lo) && std::isfinite(hi) &&
+        hi > lo) {
+        const double step = niceStep((hi - lo) / 5.0);
+        if (axis->tickInterval() < step)
+            axis->setTickInterval(step);
+    }
+    setStableRange(axis, lo, hi);
+}
+
+void ThrowPlotFigure::fitTicks(QValueAxis* axis, double pixels, bool horizontal)
+{
+    const double lo = axis->min(), hi = axis->max();
+    if (!(hi > lo) || !(pixels > 0.0))
+        return;
+    // Qt Charts gives each tick label an equal share of the axis less its padding and text
+    // margins (about 18 pixels, whatever the resolution) and cuts a longer one ("10…" for
+    // 100): the ticks are thinned until the widest label has its room.
+    const QFontMetricsF fm(axis->labelsFont());
+    const QByteArray format = axis->labelFormat().toLatin1();
+    auto labelWidth = [&](double v) {
+        return fm.horizontalAdvance(QString::asprintf(format.constData(), v));
+    };
+    const double need =
+        horizontal ? std::max(labelWidth(lo), labelWidth(hi)) + 20.0 + pt(4) : fm.height() * 1.6;
+    double step = axis->tickType() == QValueAxis::TicksDynamic || axis->tickCount() < 2
+                      ? (hi - lo) / 5.0
+                      : (hi - lo) / (axis->tickCount() - 1);
+    // The step of ChartFigure::setStableRange (1-2-5), coarsened while the labels crowd.
+    step = niceStep(step * 0.999);
+    // At the axis' span only its ends remain: a figure too small for two labels stops there.
+    while (step < hi - lo && pixels / ((hi - lo) / step + 1.0) < need)
+        step = coarserStep(step);
+    // The interval before the type: dynamic ticks at the default interval would be many.
+    if (axis->tickInterval() != step)
+        axis->setTickInterval(step);
+    if (axis->tickAnchor() != 0.0)
+        axis->setTickAnchor(0.0);
+    if (axis->tickType() != QValueAxis::TicksDynamic)
+        axis->setTickType(QValueAxis::TicksDynamic);
+}
+
+void ThrowPlotFigure::drawLegend(QPainter* p) const
+{
+    if (m_legendRect.isEmpty())
+        return;
+    const FigureStyle& st = style();
+    p->save();
+    p->setRenderHint(QPainter::Antialiasing);
+    p->setPen(QPen(st.muted(), pt(st.thinPt * 0.8)));
+    p->setBrush(st.legendFill());
+    p->drawRect(m_legendRect);
+    p->setFont(st.font(st.smallPt, unitsPerPoint()));
+    for (size_t i = 0; i < m_legend.size(); ++i) {
+        const QRectF r = m_entryRects[i];
+        if (r.isNull())
+            continue;
+        // Each entry drawn as its series is: the pen with its dashes, the band's fill, the
+        // point's marker.
+        const QRectF sample(r.left(), r.top(), pt(kSamplePt), r.height());
+        const QPointF c = sample.center();
+        QAbstractSeries* s = m_legend[i].series;
+        if (auto* area = qobject_cast<QAreaSeries*>(s)) {
+            p->setPen(Qt::NoPen);
+            p->setBrush(area->brush());
+            p->drawRect(sample.adjusted(0.0, r.height() * 0.2, 0.0, -r.height() * 0.2));
+        } else if (auto* scatter = qobject_cast<QScatterSeries*>(s)) {
+            const double d = scatter->markerSize();
+            const QRectF mark(c.x() - d / 2, c.y() - d / 2, d, d);
+            p->setPen(QPen(scatter->borderColor(), pt(0.5)));
+            p->setBrush(scatter->color());
+            if (scatter->markerShape() == QScatterSeries::MarkerShapeRectangle)
+                p->drawRect(mark);
+            else
+                p->drawEllipse(mark);
+        } else if (auto* line = qobject_cast<QXYSeries*>(s)) {
+            p->setPen(line->pen());
+            p->setBrush(Qt::NoBrush);
+            p->drawLine(QPointF(sample.left(), c.y()), QPointF(sample.right(), c.y()));
+        }
+        p->setPen(st.foreground());
+        p->drawText(
+            QRectF(sample.right() + pt(kGapPt), r.top(), r.right() - sample.right(), r.height()),
+            Qt::AlignLeft | Qt::AlignVCenter, m_legend[i].label);
+    }
+    p->restore();
 }
 
 } // namespace trajecta::render

@@ -191,8 +191,8 @@ void TestFigures::heatMapR0OverlayLiesOnTheEnginesLine()
         for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) {
                 const QColor c = QColor::fromRgb(image.pixel(px.toPoint() + QPoint(dx, dy)));
-                nearest = std::min(nearest,
-                                   render::contrastRatio(c, render::EdrHeatMapFigure::overlayInk()));
+                nearest = std::min(
+                    nearest, render::contrastRatio(c, render::EdrHeatMapFigure::overlayInk()));
             }
         inked += nearest < 1.5;
         const auto cell = figure.cellAt(px);
@@ -224,7 +224,8 @@ void TestFigures::heatMapR0OverlayLiesOnTheEnginesLine()
             ++offProbes;
             const QColor want = render::viridis(cell->value / figure.scaleMax());
             const QColor got = QColor::fromRgb(image.pixel(off.toPoint()));
-            cellColoured += std::abs(want.red() - got.red()) + std::abs(want.green() - got.green()) +
+            cellColoured += std::abs(want.red() - got.red()) +
+                                std::abs(want.green() - got.green()) +
                                 std::abs(want.blue() - got.blue()) <=
                             12;
         }
@@ -327,11 +328,14 @@ void TestFigures::textAndLinesAreSizedInPoints()
     }(print);
     QVERIFY(curve);
     QCOMPARE(curve->pen().widthF(), print.style().boldPt * 300.0 / 72.0);
-    // Every legend entry fits in the legend's box at both resolutions (one column).
+    // The legend's strip lies under the plot at both resolutions, outside the data, and
+    // inside the figure.
     for (const render::ThrowPlotFigure* f : {&screen, &print}) {
         const QRectF legend = f->legendRect();
-        QVERIFY(legend.height() > 8 * QFontMetricsF(f->chart()->legend()->font()).height());
-        QVERIFY(f->plotArea().contains(legend));
+        QVERIFY(!legend.isEmpty());
+        QVERIFY(!f->plotArea().intersects(legend));
+        QVERIFY(legend.top() > f->plotArea().bottom());
+        QVERIFY(QRectF(QPointF(0, 0), f->size()).contains(legend));
     }
     // A scaled painter counts its scale: painting in points on a 300 dpi page.
     QImage page(QSize(2000, 1250), QImage::Format_ARGB32_Premultiplied);
