@@ -19,6 +19,7 @@
 #include "panels/tableactions.h"
 #include "render/figurestyle.h"
 #include "render/throwplotfigure.h"
+#include "views/liveplot.h"
 #include "views/sceneview.h"
 #include "views/throwplot.h"
 #include "views/timeplot.h"
@@ -37,6 +38,7 @@
 #include <QLineSeries>
 #include <QMenuBar>
 #include <QMouseEvent>
+#include <QPainter>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
@@ -46,6 +48,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
+#include <QValueAxis>
 
 #include <cmath>
 
@@ -120,6 +123,7 @@ private slots:
     void useThisSpeedKeepsTheTypedTarget();
     // 4 legibility
     void darkPaletteLegendContrasts();
+    void throwPlotTicksAndLegendStayLegible();
     void resultColumnsShowTheirNumbers();
     // 5 fit words
     void singularIsNotDetermined();
@@ -172,9 +176,6 @@ void TestFinish::fitsA1366x768Screen()
     m_window->show();
     QVERIFY(QTest::qWaitForWindowExposed(m_window));
     const QSize minimum = m_window->minimumSizeHint().expandedTo(m_window->minimumSize());
-    QEXPECT_FAIL("",
-                 "issue 10 item 1 not done: the docks' minimum widths add up to more than 1366 px",
-                 Abort);
     QVERIFY2(minimum.width() <= start.width(), qPrintable(QString::number(minimum.width())));
     QVERIFY2(minimum.height() <= start.height(), qPrintable(QString::number(minimum.height())));
     QCOMPARE(m_window->size(), start);
@@ -193,7 +194,6 @@ void TestFinish::readoutDoesNotWidenTheWindow()
     m_window->plotsPanel()->throwReadout()->setText(QString(400, QLatin1Char('x')));
     QCoreApplication::processEvents();
     QCOMPARE(m_window->minimumSizeHint().width(), before);
-    QEXPECT_FAIL("", "issue 10 item 1 not done: the window's minimum width exceeds 1366 px", Abort);
     QVERIFY(m_window->width() <= 1366);
 }
 
@@ -205,7 +205,6 @@ void TestFinish::parameterPanelFitsItsDock()
     auto* scroll = m_window->findChild<QScrollArea*>(QStringLiteral("ParametersScroll"));
     QVERIFY(scroll);
     // The panel is never wider than the room it is given: nothing clipped, nothing scrolled.
-    QEXPECT_FAIL("", "issue 10 item 1 not done: the parameter panel is wider than its dock", Abort);
     QVERIFY2(m_window->parameterPanel()->minimumSizeHint().width() <= scroll->viewport()->width(),
              qPrintable(QStringLiteral("%1 > %2")
                             .arg(m_window->parameterPanel()->minimumSizeHint().width())
@@ -398,10 +397,20 @@ void TestFinish::useThisSpeedKeepsTheTypedTarget()
     solve->applySpeed();
     QCOMPARE(doc->inputSI("vc0"), v);
     QCOMPARE(solve->targetBox()->value(), 90.0);
+    // The same physical value in the new unit, to the box's two decimals.
     doc->setUnitSystem(core::UnitSystem::Metric);
-    QEXPECT_FAIL("", "the solve panel's typed target is not converted on a unit switch", Abort);
-    QVERIFY(std::abs(solve->targetBox()->value() - core::fromSI(core::toSI(90.0, "ft"), "m")) <
-            1e-3);
+    QVERIFY2(std::abs(solve->targetBox()->value() - core::fromSI(core::toSI(90.0, "ft"), "m")) <
+                 0.005,
+             qPrintable(QString::number(solve->targetBox()->value(), 'f', 6)));
+    // Back again: the case's target at full precision, not the rounded metric box.
+    doc->setUnitSystem(core::UnitSystem::Imperial);
+    QCOMPARE(solve->targetBox()->value(), 90.0);
+    // A target typed but not solved yet keeps its physical value through a unit switch.
+    solve->targetBox()->setValue(100.0);
+    doc->setUnitSystem(core::UnitSystem::Metric);
+    QVERIFY2(std::abs(solve->targetBox()->value() - core::fromSI(core::toSI(100.0, "ft"), "m")) <
+                 0.005,
+             qPrintable(QString::number(solve->targetBox()->value(), 'f', 6)));
 }
 
 // 4 ---------------------------------------------------------------------------------------
@@ -431,6 +440,41 @@ void TestFinish::darkPaletteLegendContrasts()
     const QImage exported(png);
     QVERIFY(render::relativeLuminance(
                 exported.pixelColor(exported.width() - 4, exported.height() - 4)) > 0.8);
+}
+
+void TestFinish::throwPlotTicksAndLegendStayLegible()
+{
+    // The throw plot at the narrowest the window gives it and at a wide size, in metres
+    // and in feet (labels past 100): every tick label has its share of the axis (Qt Charts
+    // cuts a longer one to "10..."), and the legend lies outside the data.
+    m_window->document()->setInputValue("vc0", core::toSI(90.0, "mph"));
+    for (const core::UnitSystem units : {core::UnitSystem::Imperial, core::UnitSystem::Metric})
+        for (const QSize size : {QSize(260, 220), QSize(330, 300), QSize(900, 600)}) {
+            render::ThrowPlotFigure figure(render::FigureStyle::screen(QPalette()));
+            figure.setData(ui::pedestrianFigureData(*m_window->document()), units);
+            QImage image(size, QImage::Format_ARGB32);
+            QPainter p(&image);
+            figure.paint(&p, QRectF(QPointF(0, 0), size));
+            p.end();
+            const QRectF plot = figure.plotArea();
+            const QRectF legend = figure.legendRect();
+            QVERIFY(!legend.isEmpty());
+            QVERIFY2(!legend.intersects(plot),
+                     qPrintable(QStringLiteral("%1x%2").arg(size.width()).arg(size.height())));
+            QVERIFY(QRectF(QPointF(0, 0), QSizeF(size)).contains(legend));
+            auto* x = static_cast<QValueAxis*>(figure.chart()->axes(Qt::Horizontal).first());
+            QVERIFY(x->max() > 100.0 || units == core::UnitSystem::Metric);
+            const int ticks = int(std::floor((x->max() - x->min()) / x->tickInterval())) + 1;
+            const QFontMetricsF fm(x->labelsFont());
+            const double widest = std::max(
+                fm.horizontalAdvance(QString::asprintf(qPrintable(x->labelFormat()), x->min())),
+                fm.horizontalAdvance(QString::asprintf(qPrintable(x->labelFormat()), x->max())));
+            QVERIFY2(plot.width() / ticks - 4.0 >= widest,
+                     qPrintable(QStringLiteral("%1 ticks over %2 px, labels %3 px")
+                                    .arg(ticks)
+                                    .arg(plot.width())
+                                    .arg(widest)));
+        }
 }
 
 void TestFinish::resultColumnsShowTheirNumbers()
@@ -473,18 +517,22 @@ void TestFinish::singularIsNotDetermined()
 
 void TestFinish::saveReopenSaveIsAFixedPoint()
 {
+    // Each bundled example opened and saved unchanged, byte for byte; the pulse tables go
+    // along (a case reads them from beside itself).
     QTemporaryDir dir;
-    for (const QString& name : QDir(QStringLiteral(TRAJECTA_EXAMPLES_DIR))
-                                   .entryList({QStringLiteral("*.trajecta.json")})) {
-        const QString source = QStringLiteral(TRAJECTA_EXAMPLES_DIR "/") + name;
+    const QDir examples(QStringLiteral(TRAJECTA_EXAMPLES_DIR));
+    for (const QString& name : examples.entryList(QDir::Files))
+        QVERIFY(QFile::copy(examples.filePath(name), dir.filePath(name)));
+    const QStringList cases = examples.entryList({QStringLiteral("*.trajecta.json")});
+    QVERIFY(cases.size() >= 5);
+    for (const QString& name : cases) {
+        const QString source = examples.filePath(name);
         const QString copy = dir.filePath(name);
-        QVERIFY(QFile::copy(source, copy));
-        QVERIFY(m_window->openFile(copy, true));
+        QVERIFY2(m_window->openFile(copy, true), qPrintable(name));
         QString error;
         QVERIFY2(m_window->document()->save(copy, &error), qPrintable(error));
         // The bundled examples are written as the writer writes: a save changes nothing.
-        QEXPECT_FAIL("", "a bundled example is not laid out as the writer writes it", Abort);
-        QCOMPARE(readAll(copy), readAll(source));
+        QVERIFY2(readAll(copy) == readAll(source), qPrintable(name));
     }
 }
 
