@@ -14,6 +14,7 @@
 
 class QComboBox;
 class QGroupBox;
+class QScrollArea;
 
 namespace trajecta::ui {
 
@@ -42,5 +43,11 @@ private:
     std::map<std::string, QuantityRow*> m_measured;
     std::map<int, QGroupBox*> m_groups;
 };
+
+/// `panel` in a vertical scroll area that is always as wide as the panel needs beside its
+/// scroll bar, so that nothing is clipped and tabbing never scrolls a group sideways. The
+/// width follows the panel's minimum as it changes (polish, language, a message under a
+/// field), not the value it had when the area was made.
+QScrollArea* parameterScrollArea(ParameterPanel* panel);
 
 } // namespace trajecta::ui
