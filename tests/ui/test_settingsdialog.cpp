@@ -5,9 +5,13 @@
 // and Help > About (licence, components, citations, About Qt), offscreen.
 
 #include "about/aboutdialog.h"
+#include "casefile/casefile.h"
+#include "document/analysisrunner.h"
 #include "document/casedocument.h"
 #include "document/settings.h"
+#include "i18n/i18n.h"
 #include "mainwindow.h"
+#include "report/reportwriter.h"
 #include "settings/settingsdialog.h"
 
 #include <QAbstractButton>
@@ -15,12 +19,15 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QFile>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QSet>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -68,8 +75,12 @@ private slots:
     void cancelChangesNothing();
     void clearEmptiesTheRecentList();
     void seedMustBeAWholeNumber();
-    void languageNeedsARestartNote();
+    void languageListIsTheProgramsOwn();
+    void languageAppliesAtOnce();
     void okAppliesToTheWindow();
+    void paperSizeDrivesTheReport_data();
+    void paperSizeDrivesTheReport();
+    void monteCarloDefaultsDriveTheAnalysis();
     void aboutShowsLicenceAndCitations();
 
 private:
@@ -97,12 +108,13 @@ void TestSettingsDialog::showsTheDefaults()
     QCOMPARE(field<QComboBox>(&d, "unitSystem")->currentData().toString(),
              ui::settings::unitSystem.defaultValue());
     QCOMPARE(field<QComboBox>(&d, "language")->currentData().toString(), QString());
-    QCOMPARE(field<QComboBox>(&d, "paperSize")->currentData().toString(), QStringLiteral("A4"));
+    // The paper by the locale until the user chooses one.
+    QCOMPARE(field<QComboBox>(&d, "paperSize")->currentData().toString(), QString());
     QCOMPARE(field<QSpinBox>(&d, "monteCarloSamples")->value(), 10000);
     QCOMPARE(field<QLineEdit>(&d, "monteCarloSeed")->text(), QStringLiteral("1"));
     QCOMPARE(field<QSpinBox>(&d, "recentFilesLength")->value(), ui::settings::kMaxRecentFiles);
     QCOMPARE(field<QSpinBox>(&d, "autosaveInterval")->value(), 60);
-    // The four language choices.
+    // The system's language, then English, German and Spanish.
     QComboBox* language = field<QComboBox>(&d, "language");
     QCOMPARE(language->count(), 4);
     QCOMPARE(language->itemText(2), QStringLiteral("Deutsch"));
@@ -185,17 +197,48 @@ void TestSettingsDialog::seedMustBeAWholeNumber()
     QVERIFY(!okButton(&d)->isEnabled());
 }
 
-void TestSettingsDialog::languageNeedsARestartNote()
+void TestSettingsDialog::languageListIsTheProgramsOwn()
 {
+    // The choices are i18n's list (a language compiled in is offered without an edit here),
+    // each code once, named by i18n; no note asks for a restart.
     ui::SettingsDialog d;
-    d.show();
-    auto* note = field<QLabel>(&d, "languageNote");
-    QVERIFY(!note->isVisible());
-    choose(field<QComboBox>(&d, "language"), QStringLiteral("de"));
-    QVERIFY(note->isVisible());
-    QVERIFY(note->text().contains(QLatin1String("restart")));
-    choose(field<QComboBox>(&d, "language"), QString());
-    QVERIFY(!note->isVisible());
+    QComboBox* language = field<QComboBox>(&d, "language");
+    const QStringList codes = ui::availableLanguages();
+    QCOMPARE(codes.size(), QSet<QString>(codes.begin(), codes.end()).size());
+    QCOMPARE(language->count(), codes.size() + 1);
+    QCOMPARE(language->itemData(0).toString(), QString());
+    for (int i = 0; i < codes.size(); ++i) {
+        QCOMPARE(language->itemData(i + 1).toString(), codes.at(i));
+        QCOMPARE(language->itemText(i + 1), ui::languageDisplayName(codes.at(i)));
+    }
+    QVERIFY(!field<QLabel>(&d, "languageNote"));
+    for (const QLabel* l : d.findChildren<QLabel*>())
+        QVERIFY2(!l->text().contains(QLatin1String("restart")), qPrintable(l->text()));
+}
+
+void TestSettingsDialog::languageAppliesAtOnce()
+{
+    // Choosing German and pressing OK switches the open window's menus without a restart;
+    // English again switches them back.
+    ui::MainWindow window;
+    window.show();
+    for (const QString& code : {QStringLiteral("de"), QStringLiteral("en")}) {
+        bool shown = false;
+        QTimer::singleShot(100, [&] {
+            for (QWidget* w : QApplication::topLevelWidgets())
+                if (w->objectName() == QLatin1String("SettingsDialog") && w->isVisible()) {
+                    shown = true;
+                    choose(field<QComboBox>(w, "language"), code);
+                    okButton(w)->click();
+                }
+        });
+        window.showSettings();
+        QVERIFY(shown);
+        QCOMPARE(ui::settings::language.get(), code);
+        const QString file =
+            code == QLatin1String("de") ? QStringLiteral("&Datei") : QStringLiteral("&File");
+        QTRY_COMPARE(window.menuBar()->actions().value(0)->text(), file);
+    }
 }
 
 void TestSettingsDialog::okAppliesToTheWindow()
@@ -236,6 +279,79 @@ void TestSettingsDialog::okAppliesToTheWindow()
     // A new window starts in the chosen units.
     ui::MainWindow second;
     QCOMPARE(second.document()->unitSystem(), core::UnitSystem::Metric);
+}
+
+void TestSettingsDialog::paperSizeDrivesTheReport_data()
+{
+    QTest::addColumn<QString>("paper");
+    QTest::addColumn<QString>("mediaBox"); ///< the PDF page in points
+    QTest::newRow("Letter") << QStringLiteral("Letter") << QStringLiteral("0 0 612 792");
+    QTest::newRow("A4") << QStringLiteral("A4") << QStringLiteral("0 0 595 842");
+    const bool letter = ui::defaultReportPageSize() == QPageSize::Letter;
+    QTest::newRow("locale") << QString()
+                            << (letter ? QStringLiteral("0 0 612 792")
+                                       : QStringLiteral("0 0 595 842"));
+}
+
+void TestSettingsDialog::paperSizeDrivesTheReport()
+{
+    // The Settings dialog's paper is the page of File > Export Report (and of Print).
+    QFETCH(QString, paper);
+    QFETCH(QString, mediaBox);
+    ui::settings::paperSize.set(paper);
+    ui::settings::monteCarloSamples.set(200); // a short report
+    ui::MainWindow window;
+    QVERIFY(window.openFile(QStringLiteral(TRAJECTA_EXAMPLES_DIR "/arc-csi-2017-s8.trajecta.json"),
+                            true));
+    const QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
+    QString error;
+    QVERIFY2(window.exportReport(pdf, &error), qPrintable(error));
+    QFile f(pdf);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray bytes = f.readAll();
+    const QRegularExpression box(QStringLiteral("/MediaBox \\[([0-9. ]+)\\]"));
+    QStringList boxes;
+    for (auto it = box.globalMatch(QString::fromLatin1(bytes)); it.hasNext();) {
+        QStringList numbers; // "0 0 612.000000 792.000000" -> "0 0 612 792"
+        for (const QString& n : it.next().captured(1).simplified().split(QLatin1Char(' ')))
+            numbers << QString::number(qRound(n.toDouble()));
+        boxes << numbers.join(QLatin1Char(' '));
+    }
+    QVERIFY(!boxes.isEmpty());
+    boxes.removeDuplicates();
+    QCOMPARE(boxes, QStringList{mediaBox});
+}
+
+void TestSettingsDialog::monteCarloDefaultsDriveTheAnalysis()
+{
+    // The samples and seed of the Settings dialog are the desktop's Monte Carlo where the
+    // case sets none; the case's own (its EDR section's montecarlo) win.
+    ui::settings::monteCarloSamples.set(300);
+    ui::settings::monteCarloSeed.set(42);
+    ui::MainWindow window;
+    QVERIFY(window.openFile(QStringLiteral(TRAJECTA_EXAMPLES_DIR "/arc-csi-2017-s8.trajecta.json"),
+                            true));
+    ui::CaseDocument* doc = window.document();
+    QSignalSpy finished(doc, &ui::CaseDocument::fullAnalysisFinished);
+    QVERIFY(doc->startFullAnalysis());
+    QVERIFY(finished.wait(120000));
+    const core::PedestrianAnalysis* a = doc->lastFullAnalysis();
+    QVERIFY(a && a->uncertainty && a->uncertainty->montecarlo);
+    QCOMPARE(a->uncertainty->montecarlo->requested, std::size_t(300));
+    QCOMPARE(a->uncertainty->montecarlo->seed, std::uint64_t(42));
+
+    const core::RunOptions pedestrian = ui::desktopRunOptions(doc->caseData());
+    QCOMPARE(pedestrian.samples, std::optional<std::size_t>(300));
+    QCOMPARE(pedestrian.seed, std::optional<std::uint64_t>(42));
+    // IPTM's case file sets samples 100000 and seed 2018: nothing is passed, they stand.
+    const core::Case iptm =
+        core::readCaseFile(TRAJECTA_EXAMPLES_DIR "/iptm2018-test3.trajecta.json");
+    QVERIFY(iptm.edr && iptm.edr->montecarlo && iptm.edr->montecarlo->samples);
+    const core::RunOptions edr = ui::desktopRunOptions(iptm);
+    QVERIFY(!edr.samples);
+    QVERIFY(!edr.seed);
+    QCOMPARE(edr.samplesOr(*iptm.edr->montecarlo->samples), std::size_t(100000));
 }
 
 void TestSettingsDialog::aboutShowsLicenceAndCitations()

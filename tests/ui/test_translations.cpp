@@ -10,20 +10,34 @@
 
 #include "casefile/casefile.h"
 #include "diagnostics/diagnostic.h"
+#include "diagnostics/plural.h"
+#include "diagnostics/text.h"
+#include "document/casedocument.h"
 #include "document/diagnostictext.h"
+#include "edr/edrworkspace.h"
+#include "edr/rules.h"
 #include "i18n/i18n.h"
 #include "mainwindow.h"
+#include "panels/parameterpanel.h"
 #include "report/reportwriter.h"
 
 #include <QAction>
+#include <QApplication>
+#include <QDockWidget>
 #include <QFile>
+#include <QHash>
+#include <QLabel>
+#include <QLayout>
 #include <QLibraryInfo>
 #include <QMenu>
 #include <QMenuBar>
 #include <QRegularExpression>
 #include <QSet>
+#include <QTabWidget>
 #include <QTemporaryDir>
+#include <QToolBar>
 #include <QTranslator>
+#include <QUndoStack>
 #include <QXmlStreamReader>
 #include <QtTest>
 
@@ -196,6 +210,11 @@ private slots:
     void mainWindowSpeaksTheLanguage_data();
     void mainWindowSpeaksTheLanguage();
     void languageSwitchesLive();
+    void englishPlurals();
+    void diagnosticPlurals_data();
+    void diagnosticPlurals();
+    void edrRuleLabelsTranslated_data();
+    void edrRuleLabelsTranslated();
     void mnemonicsUniquePerMenu_data();
     void mnemonicsUniquePerMenu();
     void catalogueFinished_data();
@@ -237,7 +256,7 @@ void TestTranslations::catalogueLoads()
     QCOMPARE(installTranslators(language + QStringLiteral("_XX")).language, language);
     const auto english = installTranslators(QStringLiteral("en"));
     QCOMPARE(english.language, QStringLiteral("en"));
-    QVERIFY(english.files.isEmpty());
+    QCOMPARE(english.files, QStringList{QStringLiteral(":/i18n/trajecta_en.qm")});
     QCOMPARE(QCoreApplication::translate("trajecta::ui::MainWindow", "&File"),
              QStringLiteral("&File"));
     QCOMPARE(trajecta::ui::languageDisplayName(QStringLiteral("de")), QStringLiteral("Deutsch"));
@@ -301,6 +320,143 @@ void TestTranslations::languageSwitchesLive()
     // Only the new language's translators are in place: no German is left behind.
     QCOMPARE(QCoreApplication::translate("trajecta::ui::MainWindow", "&Help"),
              QStringLiteral("A&yuda"));
+}
+
+void TestTranslations::englishPlurals()
+{
+    // trajecta_en.ts has the English singular and plural of every message with a count that
+    // German has, finished, and nothing else; English is loaded with it ("1 sample").
+    QString error;
+    const QList<TsMessage> english = readTs(tsPath(QStringLiteral("en")), &error);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    const QList<TsMessage> german = readTs(tsPath(QStringLiteral("de")), &error);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    QSet<QString> counted, covered;
+    for (const TsMessage& m : german)
+        if (m.translations.size() > 1)
+            counted.insert(m.context + QChar(0) + m.source);
+    QVERIFY(counted.size() >= 5);
+    for (const TsMessage& m : english) {
+        QVERIFY2(m.type.isEmpty(), qPrintable(m.source));
+        QCOMPARE(m.translations.size(), 2);
+        // A count shown with %n, or a diagnostic template's {count} argument.
+        QVERIFY2(m.source.contains(QLatin1String("%n")) || m.context == QLatin1String("Diagnostic"),
+                 qPrintable(m.source));
+        QVERIFY2(m.translations.at(0) != m.translations.at(1), qPrintable(m.source));
+        for (const QString& t : m.translations) {
+            QCOMPARE(percentMarkers(t), percentMarkers(m.source));
+            QCOMPARE(otherMarkers(t), otherMarkers(m.source));
+        }
+        covered.insert(m.context + QChar(0) + m.source);
+    }
+    QCOMPARE(covered, counted);
+
+    QCOMPARE(installTranslators(QStringLiteral("en")).language, QStringLiteral("en"));
+    const char* context = "trajecta::ui::PedestrianSection";
+    QCOMPARE(QCoreApplication::translate(context, "%n samples, seed %1", nullptr, 1).arg(7),
+             QStringLiteral("1 sample, seed 7"));
+    QCOMPARE(QCoreApplication::translate(context, "%n samples, seed %1", nullptr, 2).arg(7),
+             QStringLiteral("2 samples, seed 7"));
+    QCOMPARE(QCoreApplication::translate("trajecta::ui::TaskPanel", "%n task(s)", nullptr, 1),
+             QStringLiteral("1 task"));
+    QCOMPARE(QCoreApplication::translate("trajecta::ui::TaskPanel", "%n task(s)", nullptr, 3),
+             QStringLiteral("3 tasks"));
+    // An English system (no setting) loads the same plural forms.
+    QCOMPARE(installTranslators(QStringLiteral("en_GB")).files,
+             QStringList{QStringLiteral(":/i18n/trajecta_en.qm")});
+}
+
+void TestTranslations::diagnosticPlurals_data()
+{
+    QTest::addColumn<QString>("language");
+    QTest::addColumn<int>("count");
+    QTest::addColumn<QString>("expected"); ///< what the count's words read
+    QTest::newRow("en 1") << QStringLiteral("en") << 1 << QStringLiteral("1 feasible part ");
+    QTest::newRow("en 2") << QStringLiteral("en") << 2 << QStringLiteral("2 feasible parts ");
+    QTest::newRow("en 0") << QStringLiteral("en") << 0 << QStringLiteral("0 feasible parts ");
+    QTest::newRow("de 1") << QStringLiteral("de") << 1 << QStringLiteral("1 zulässigen Teil ");
+    QTest::newRow("de 2") << QStringLiteral("de") << 2 << QStringLiteral("2 zulässige Teile ");
+    QTest::newRow("es 1") << QStringLiteral("es") << 1 << QStringLiteral("1 parte factible ");
+    QTest::newRow("es 2") << QStringLiteral("es") << 2 << QStringLiteral("2 partes factibles ");
+}
+
+void TestTranslations::diagnosticPlurals()
+{
+    // A template whose words follow a count: the core's English (the command line's text)
+    // picks its singular or plural from the catalogue's data, the desktop the language's
+    // plural form by the same count; in English both read the same.
+    QFETCH(QString, language);
+    QFETCH(int, count);
+    QFETCH(QString, expected);
+    core::Diagnostic d{
+        "pedestrian.solve.feasible_parts", core::Severity::Note, "/pedestrian/solve", {}};
+    d.args.push_back(core::DiagnosticArg::count("count", static_cast<std::size_t>(count)));
+    d.args.push_back(core::DiagnosticArg::quantity("lo", 10.0, core::Dimension::Speed));
+    d.args.push_back(core::DiagnosticArg::quantity("hi", 20.0, core::Dimension::Speed));
+    d.args.push_back(core::DiagnosticArg::textArg("reason", "no launch"));
+    installTranslators(language);
+    const QString gui = trajecta::ui::diagnosticMessage(d, core::UnitSystem::Metric);
+    QVERIFY2(gui.contains(expected), qPrintable(gui));
+    if (language == QLatin1String("en")) {
+        const QString cli =
+            QString::fromStdString(core::diagnosticEnglish(d, core::UnitSystem::Metric));
+        QVERIFY2(cli.contains(expected), qPrintable(cli));
+        QCOMPARE(gui.section(QLatin1Char('('), 0, 0), cli.section(QLatin1Char('('), 0, 0));
+    }
+    // The fit's measurements too: the form follows {measured}, not {count}.
+    core::Diagnostic few{
+        "pedestrian.fit.few_measurements", core::Severity::Error, "/pedestrian/fit", {}};
+    few.args.push_back(core::DiagnosticArg::count("measured", static_cast<std::size_t>(count)));
+    few.args.push_back(core::DiagnosticArg::count("count", 3));
+    if (language == QLatin1String("en"))
+        QCOMPARE(QString::fromStdString(core::diagnosticEnglish(few, core::UnitSystem::Metric))
+                     .section(QLatin1Char(':'), 0, 0),
+                 count == 1 ? QStringLiteral("1 measurement for 3 free inputs")
+                            : QStringLiteral("%1 measurements for 3 free inputs").arg(count));
+    // Every template with a plural: in the catalogue, with its count argument, and an
+    // English singular that differs from the plural in words only, not in placeholders.
+    for (const core::DiagnosticPlural& p : core::diagnosticPlurals()) {
+        const QString plural =
+            QString::fromUtf8(core::diagnosticTemplate(std::string_view(p.code)));
+        QVERIFY2(plural != QLatin1String(p.code), p.code);
+        QVERIFY2(plural.contains(QLatin1Char('{') + QLatin1String(p.countArg) + QLatin1Char('}')),
+                 p.code);
+        QCOMPARE(otherMarkers(QString::fromUtf8(p.singular)), otherMarkers(plural));
+        QVERIFY2(QString::fromUtf8(p.singular) != plural, p.code);
+    }
+}
+
+void TestTranslations::edrRuleLabelsTranslated_data()
+{
+    catalogueLoads_data();
+}
+
+void TestTranslations::edrRuleLabelsTranslated()
+{
+    // Every label of the EDR rule table (the editors' definitions, the refusals and the
+    // diagnostics' quantities) in the language, as the pedestrian ones (context Quantity).
+    QFETCH(QString, language);
+    installTranslators(language);
+    QStringList english;
+    for (const core::EdrInputRule& rule : core::edrInputRules()) {
+        const QString translated = QCoreApplication::translate("Quantity", rule.label);
+        if (translated == QLatin1String(rule.label))
+            english << QLatin1String(rule.label);
+    }
+    QVERIFY2(english.isEmpty(), qPrintable(english.join(QStringLiteral(" | "))));
+    // The EDR vehicle editor's row explains its weight with the translated label.
+    trajecta::ui::MainWindow w;
+    QVERIFY(w.openFile(kIptm, true));
+    const QString weight =
+        QCoreApplication::translate("Quantity", core::edrInputRule(core::EdrInput::Mass).label);
+    QStringList tips;
+    for (const QWidget* child : w.edrWorkspace()->findChildren<QWidget*>())
+        if (child->objectName().startsWith(QLatin1String("EdrRow_")))
+            for (const QWidget* part : child->findChildren<QWidget*>())
+                tips << part->toolTip();
+    QVERIFY(!tips.isEmpty());
+    QVERIFY2(tips.join(QLatin1Char('\n')).contains(weight.toHtmlEscaped()),
+             qPrintable(tips.join(QLatin1Char('\n'))));
 }
 
 void TestTranslations::mnemonicsUniquePerMenu_data()
