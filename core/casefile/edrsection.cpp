@@ -16,8 +16,8 @@ using nlohmann::ordered_json;
 
 namespace {
 
-const std::vector<std::string> kEdrKeys = {"vehicles", "restitution", "recorders", "corridor",
-                                           "montecarlo"};
+const std::vector<std::string> kEdrKeys = {"vehicles", "restitution", "recorders",
+                                           "corridor", "montecarlo",  "known"};
 // Dimensions first: the suggestion for a tie ("lenght") should be the likelier key.
 const std::vector<std::string> kVehicleKeys = {
     "name",        "length",       "wheelbase",   "width",   "weight",          "mass",
@@ -31,33 +31,12 @@ const std::vector<std::string> kCorridorKeys = {"threshold", "offset", "lower_fa
                                                 "upper_factor"};
 const std::vector<std::string> kMonteCarloKeys = {"samples", "seed", "corridor", "bins", "cuts"};
 const std::vector<std::string> kCutKeys = {"dv1_cg", "dw1", "dw2"};
+const std::vector<std::string> kKnownKeys = {"dv1_cg_x", "dv1_cg_y", "dv1_cg", "closing_speed"};
 /// More recorders than any crash has (one or two airbag modules per vehicle): each read
 /// recorder takes about 3 kB, so a hostile array of a million `{}` would take gigabytes.
 constexpr std::size_t kMaxRecorders = 64;
 
 using UQPair = std::pair<UncertainQuantity, UncertainQuantity>;
-
-std::optional<UQPair> readPair(JsonReader& r, const json& obj, const std::string& ptr,
-                               const std::string& key, Dimension dim, bool required,
-                               const std::string& what)
-{
-    const std::string p = childPointer(ptr, key);
-    if (!obj.contains(key)) {
-        if (required)
-            r.problem(p, "missing; expected " + what);
-        return std::nullopt;
-    }
-    const json& v = obj.at(key);
-    if (!v.is_array() || v.size() != 2) {
-        r.problem(p, "expected " + what);
-        return std::nullopt;
-    }
-    auto x = r.uncertainValue(v[0], childPointer(p, size_t{0}), dim);
-    auto y = r.uncertainValue(v[1], childPointer(p, size_t{1}), dim);
-    if (!x || !y)
-        return std::nullopt;
-    return UQPair{*x, *y};
-}
 
 /// Checks `q` against the rule table's physical limits of `input` (over its whole
 /// uncertainty when the rule says so; else the best estimate, and a uniform's support).
@@ -75,6 +54,35 @@ bool withinLimits(JsonReader& r, const std::optional<UncertainQuantity>& q, cons
     if (!ok)
         r.problem(ptr, rule.outside);
     return ok;
+}
+
+std::optional<UQPair> readPair(JsonReader& r, const json& obj, const std::string& ptr,
+                               const std::string& key, EdrInput input, bool required,
+                               const std::string& what)
+{
+    const Dimension dim = edrInputRule(input).dimension;
+    const std::string p = childPointer(ptr, key);
+    if (!obj.contains(key)) {
+        if (required)
+            r.problem(p, "missing; expected " + what);
+        return std::nullopt;
+    }
+    const json& v = obj.at(key);
+    if (!v.is_array() || v.size() != 2) {
+        r.problem(p, "expected " + what);
+        return std::nullopt;
+    }
+    auto x = r.uncertainValue(v[0], childPointer(p, size_t{0}), dim);
+    auto y = r.uncertainValue(v[1], childPointer(p, size_t{1}), dim);
+    if (!x || !y)
+        return std::nullopt;
+    // Both components against the rule table's limits: a value no vehicle or recorder can
+    // have is refused here, before it can overflow a product in the correction.
+    const bool xOk = withinLimits(r, x, childPointer(p, size_t{0}), input);
+    const bool yOk = withinLimits(r, y, childPointer(p, size_t{1}), input);
+    if (!xOk || !yOk)
+        return std::nullopt;
+    return UQPair{*x, *y};
 }
 
 EdrVehicle readVehicle(JsonReader& r, const json& v, const std::string& ptr, int number)
@@ -141,7 +149,7 @@ EdrVehicle readVehicle(JsonReader& r, const json& v, const std::string& ptr, int
         r.problem(ptr + "/front_to_cg", edrInputRule(EdrInput::FrontToCg).outside);
         veh.frontToCg.reset();
     }
-    if (auto ic = readPair(r, v, ptr, "impulse_centroid", Dimension::Length, true,
+    if (auto ic = readPair(r, v, ptr, "impulse_centroid", EdrInput::ImpulseCentroid, true,
                            "[x, y] from the CG such as [\"-8.2 ft\", \"1.46 ft\"]")) {
         veh.impulseX = ic->first;
         veh.impulseY = ic->second;
@@ -149,8 +157,11 @@ EdrVehicle readVehicle(JsonReader& r, const json& v, const std::string& ptr, int
     if (number == 1 && v.contains("heading"))
         r.problem(ptr + "/heading", "vehicle 1 is the reference frame; the heading belongs to "
                                     "vehicle 2 (relative to vehicle 1)");
-    if (number == 2)
+    if (number == 2) {
         veh.heading = r.uncertain(v, ptr, "heading", Dimension::Angle, true);
+        if (!withinLimits(r, veh.heading, ptr + "/heading", EdrInput::Heading))
+            veh.heading.reset();
+    }
     return veh;
 }
 
@@ -293,7 +304,7 @@ EdrCaseRecorder readRecorder(JsonReader& r, const json& v, const std::string& pt
         else
             r.problem(ptr + "/vehicle", "found " + vv.dump() + "; expected \"1\" or \"2\"");
     }
-    if (auto p = readPair(r, v, ptr, "position", Dimension::Length, true,
+    if (auto p = readPair(r, v, ptr, "position", EdrInput::Position, true,
                           "[x, y] from the vehicle's CG such as [\"-7.80 ft\", \"-1.50 ft\"]")) {
         rec.positionX = p->first;
         rec.positionY = p->second;
@@ -305,6 +316,8 @@ EdrCaseRecorder readRecorder(JsonReader& r, const json& v, const std::string& pt
             r.checkKeys(m, mp, kMountingKeys);
             rec.hasMounting = true;
             rec.mounting.yaw = r.uncertain(m, mp, "yaw", Dimension::Angle);
+            if (!withinLimits(r, rec.mounting.yaw, mp + "/yaw", EdrInput::MountingYaw))
+                rec.mounting.yaw.reset();
             if (auto b = r.boolean(m, mp, "mirrored"))
                 rec.mounting.mirrored = *b;
         }
@@ -316,7 +329,7 @@ EdrCaseRecorder readRecorder(JsonReader& r, const json& v, const std::string& pt
         r.problem(ptr + "/dv", "missing; expected [longitudinal, lateral] delta-V such as "
                                "[\"5.09 mph\", \"-24.19 mph\"], or a pulse");
     else if (hasDv) {
-        if (auto dv = readPair(r, v, ptr, "dv", Dimension::Speed, true,
+        if (auto dv = readPair(r, v, ptr, "dv", EdrInput::DeltaV, true,
                                "[longitudinal, lateral] such as [\"5.09 mph\", \"-24.19 mph\"]")) {
             rec.dvLongitudinal = dv->first;
             rec.dvLateral = dv->second;
@@ -353,6 +366,32 @@ readCut(JsonReader& r, const json& c, const std::string& ptr, const char* key, D
         return std::nullopt;
     }
     return iv;
+}
+
+/// `known`: speeds inside the rule table's delta-V limits, the magnitudes not negative.
+EdrKnownValues readKnown(JsonReader& r, const json& k, const std::string& ptr)
+{
+    EdrKnownValues out;
+    if (!r.expectObject(k, ptr))
+        return out;
+    r.checkKeys(k, ptr, kKnownKeys);
+    const SampleLimits& limits = edrInputRule(EdrInput::DeltaV).physical;
+    const auto speed = [&](const char* key, bool magnitude) -> std::optional<Quantity> {
+        auto q = r.quantity(k, ptr, key, Dimension::Speed);
+        if (q && (!limits.contains(q->si) || (magnitude && q->si < 0.0))) {
+            r.problem(childPointer(ptr, key),
+                      magnitude ? "expected a speed from 0 to 100 m/s (224 mph) such as \"27 mph\""
+                                : "expected a delta-V between -100 m/s and 100 m/s (224 mph, "
+                                  "360 kph) such as \"-6.30 mph\"");
+            return std::nullopt;
+        }
+        return q;
+    };
+    out.dvCgX = speed("dv1_cg_x", false);
+    out.dvCgY = speed("dv1_cg_y", false);
+    out.dvCg = speed("dv1_cg", true);
+    out.closingSpeed = speed("closing_speed", true);
+    return out;
 }
 
 std::optional<EdrMonteCarloSpec> readMonteCarlo(JsonReader& r, const json& m,
@@ -571,6 +610,8 @@ EdrCase readEdrCase(JsonReader& r, const json& edr, const std::string& ptr,
     }
     if (edr.contains("montecarlo"))
         c.montecarlo = readMonteCarlo(r, edr.at("montecarlo"), ptr + "/montecarlo");
+    if (edr.contains("known"))
+        c.known = readKnown(r, edr.at("known"), ptr + "/known");
     return c;
 }
 
@@ -591,6 +632,16 @@ ordered_json edrCaseToJson(const EdrCase& c)
     o["recorders"] = recs;
     if (c.montecarlo)
         o["montecarlo"] = monteCarloJson(*c.montecarlo);
+    if (!c.known.empty()) {
+        ordered_json known = ordered_json::object();
+        for (const auto& [key, q] :
+             {std::pair{"dv1_cg_x", &c.known.dvCgX}, std::pair{"dv1_cg_y", &c.known.dvCgY},
+              std::pair{"dv1_cg", &c.known.dvCg},
+              std::pair{"closing_speed", &c.known.closingSpeed}})
+            if (*q)
+                known[key] = toOrderedJson(**q);
+        o["known"] = known;
+    }
     return o;
 }
 

@@ -21,6 +21,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 using namespace trajecta::core;
 using nlohmann::json;
@@ -105,6 +106,7 @@ private slots:
     void recorderPairClosingSpeed();
     void caseReaderTypesTheSection();
     void inlinePulseRoundTrip();
+    void knownValuesRoundTrip();
     void rulesTable();
     void readerLimitsFromRules();
     void diagnosticsLocated();
@@ -312,6 +314,13 @@ void TestEdrCase::caseErrors_data()
         "/edr/corridor/ofset", "did you mean 'offset'");
     row("duplicate name", R"([{"op":"replace","path":"/recorders/1/name","value":"EDR A"}])",
         "/edr/recorders/1/name", "used twice");
+    row("known key", R"([{"op":"add","path":"/known","value":{"dv_cg_x":"1 mph"}}])",
+        "/edr/known/dv_cg_x", "did you mean 'dv1_cg_x'");
+    row("known closing speed",
+        R"([{"op":"add","path":"/known","value":{"closing_speed":"-27 mph"}}])",
+        "/edr/known/closing_speed", "expected a speed from 0");
+    row("known delta-V", R"([{"op":"add","path":"/known","value":{"dv1_cg_y":"300 mph"}}])",
+        "/edr/known/dv1_cg_y", "expected a delta-V between");
 }
 
 void TestEdrCase::caseErrors()
@@ -484,6 +493,35 @@ void TestEdrCase::inlinePulseRoundTrip()
                          R"("lateral":[0,-1,-2,-2],"unit":"mph","end":"30 ms"})"));
 }
 
+void TestEdrCase::knownValuesRoundTrip()
+{
+    // The known true values are read, written back as written, and change no result.
+    json edr = exampleDocument().at("edr");
+    const EdrCase without = readEdr(edr);
+    edr["known"] = json::parse(R"({"dv1_cg_x": "1.04 mph", "dv1_cg_y": "-6.30 mph",
+                                   "dv1_cg": "6.39 mph", "closing_speed": "27 mph"})");
+    std::vector<CaseProblem> problems;
+    const EdrCase c = readEdr(edr, &problems);
+    QVERIFY(problems.empty());
+    QVERIFY(c.known.dvCgX && c.known.dvCgY && c.known.dvCg && c.known.closingSpeed);
+    QCOMPARE(c.known.dvCgX->si, toSI(1.04, "mph"));
+    QCOMPARE(c.known.dvCgY->si, toSI(-6.30, "mph"));
+    QCOMPARE(c.known.closingSpeed->si, toSI(27.0, "mph"));
+    QCOMPARE(json(edrCaseToJson(c)).at("known"), edr.at("known"));
+    QVERIFY(!edrCaseToJson(without).contains("known"));
+    EdrAnalysisOptions o;
+    o.monteCarlo = false;
+    QCOMPARE(runEdr(c, UnitSystem::Imperial, o).json.dump(),
+             runEdr(without, UnitSystem::Imperial, o).json.dump());
+    // Only some of them: the others stay absent.
+    edr["known"] = json::parse(R"({"closing_speed": "43.5 km/h"})");
+    const EdrCase one = readEdr(edr, &problems);
+    QVERIFY(problems.empty());
+    QVERIFY(!one.known.dvCgX && one.known.closingSpeed);
+    QCOMPARE(edrCaseToJson(one).at("known").dump(),
+             std::string(R"({"closing_speed":"43.5 km/h"})"));
+}
+
 void TestEdrCase::rulesTable()
 {
     // One rule per input, in order; the published constants come from it.
@@ -538,6 +576,32 @@ void TestEdrCase::readerLimitsFromRules()
     QCOMPARE(problem(edr).pointer, std::string());
     edr["montecarlo"]["bins"] = 0;
     QCOMPARE(problem(edr).pointer, std::string("/edr/montecarlo/bins"));
+    edr["montecarlo"].erase("bins");
+    // Every measured value has finite physical limits from the table: a value no vehicle
+    // or recorder can have is refused at its location with the rule's wording.
+    const std::vector<std::tuple<std::string, json, EdrInput>> absurd = {
+        {"/edr/vehicles/1/weight", "1e-300 lb", EdrInput::Mass},
+        {"/edr/vehicles/1/length", "1e6 ft", EdrInput::Length},
+        {"/edr/vehicles/1/impulse_centroid/0", json::array({"1e6 ft", "0 ft"}),
+         EdrInput::ImpulseCentroid},
+        {"/edr/vehicles/2/heading", "1e20 deg", EdrInput::Heading},
+        {"/edr/recorders/1/position/1", json::array({"0 ft", "-1e9 in"}), EdrInput::Position},
+        {"/edr/recorders/1/dv/0", json::array({"1e6 mph", "5 mph"}), EdrInput::DeltaV},
+        {"/edr/recorders/1/mounting/yaw", "720.5 deg", EdrInput::MountingYaw},
+    };
+    for (const auto& [pointer, value, input] : absurd) {
+        json e = exampleDocument().at("edr");
+        const std::string rel = pointer.substr(4);
+        std::string at = rel;
+        if (const auto slash = at.find_last_of('/'); value.is_array())
+            at = at.substr(0, slash);
+        e[json::json_pointer(at)] = value;
+        const CaseProblem p = problem(e);
+        QCOMPARE(p.pointer, pointer);
+        QCOMPARE(p.message, std::string(edrInputRule(input).outside));
+    }
+    // The bundled example's own values are inside every limit.
+    QCOMPARE(problem(exampleDocument().at("edr")).pointer, std::string());
 }
 
 void TestEdrCase::diagnosticsLocated()

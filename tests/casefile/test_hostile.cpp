@@ -12,6 +12,7 @@
 #include "casefile/jsonlimits.h"
 #include "clirunner.h"
 #include "edr/pulse.h"
+#include "testfiles.h"
 #include "units/quantity.h"
 #include "units/regularfile.h"
 #include "units/units.h"
@@ -34,6 +35,8 @@ using namespace trajecta::core;
 using nlohmann::json;
 using trajecta::testing::CliRun;
 using trajecta::testing::runCli;
+
+using trajecta::testing::writeFile;
 
 namespace {
 
@@ -106,13 +109,6 @@ std::string checkTimed(const std::string& text, qint64& ms)
 std::string caseWith(const std::string& key, const std::string& value)
 {
     return "{\"trajecta\": 1, \"" + key + "\": " + value + "}";
-}
-
-QString writeFile(const QTemporaryDir& dir, const QString& name, const std::string& text)
-{
-    const QString path = dir.filePath(name);
-    std::ofstream(path.toStdString(), std::ios::binary) << text;
-    return path;
 }
 
 /// The problems of the IPTM example with recorder 0's pulse read from `file`.
@@ -443,7 +439,8 @@ void TestHostile::extremePulseValuesGiveNoNaN()
 {
     // 1.797e308 mph is finite in SI (8e307 m/s), but spans of such samples overflow: the
     // Monte Carlo histogram converted NaN to an integer (undefined; the sanitizer build
-    // stops there). Whatever the analysis says, it says it without NaN.
+    // stops there). The rule table's delta-V limits (+-100 m/s) refuse them, each with its
+    // location, before the analysis; the same for a pulse time no recorder writes.
     json c = exampleJson("iptm2018-test3.trajecta.json");
     c["edr"]["recorders"][0]["pulse"] = {{"time", {10, 20, 30}},
                                          {"time_unit", "ms"},
@@ -454,14 +451,37 @@ void TestHostile::extremePulseValuesGiveNoNaN()
     c["edr"]["recorders"][2]["pulse"]["file"] = example("iptm2018-test3-edr-C.csv");
     c["edr"]["montecarlo"]["samples"] = 2000;
     QTemporaryDir dir;
-    const QString path = writeFile(dir, "x.trajecta.json", c.dump());
+    QString path = writeFile(dir, "x.trajecta.json", c.dump());
+    for (const char* command : {"run", "check"}) {
+        const CliRun r = runCli({command, path});
+        QCOMPARE(r.exitCode, 2);
+        const QString err = QString::fromUtf8(r.err);
+        QVERIFY2(err.contains("/edr/recorders/0/pulse/time: sample 2: the longitudinal delta-V "
+                              "1.797e+308 mph is out of range"),
+                 r.err.constData());
+        QVERIFY2(err.contains("/edr/recorders/1/dv/0: expected a delta-V between -100 m/s and "
+                              "100 m/s"),
+                 r.err.constData());
+        QVERIFY2(!err.contains("internal error"), r.err.constData());
+        QVERIFY2(!err.contains(QRegularExpression("\\b(nan|inf)\\b",
+                                                  QRegularExpression::CaseInsensitiveOption)),
+                 r.err.constData());
+    }
+    // A pulse file with a time of 1e300 ms names its file and sample.
+    QFile in(QString::fromStdString(example("iptm2018-test3-edr-C.csv")));
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QByteArray table = in.readAll();
+    const qsizetype last = table.lastIndexOf('\n', table.size() - 2) + 1;
+    table = table.left(last) + "1e300,0,0\n";
+    writeFile(dir, "far.csv", table.toStdString());
+    c["edr"]["recorders"][1]["dv"] = {"21.01 mph", "5.09 mph"};
+    c["edr"]["recorders"][0]["pulse"] = {{"file", "far.csv"}};
+    path = writeFile(dir, "x.trajecta.json", c.dump());
     const CliRun r = runCli({"run", path});
-    QVERIFY2(r.exitCode == 0 || r.exitCode == 3, r.err.constData());
-    const json out = json::parse(r.out.toStdString(), nullptr, false);
-    QVERIFY(!out.is_discarded());
-    QVERIFY(allFinite(out));
-    QVERIFY2(!QString(r.err).contains(
-                 QRegularExpression("\\b(nan|inf)\\b", QRegularExpression::CaseInsensitiveOption)),
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(QString::fromUtf8(r.err).contains(
+                 QRegularExpression("/edr/recorders/0/pulse/file: .*far.csv: sample \\d+: the "
+                                    "time 1e\\+300 ms is out of range")),
              r.err.constData());
 }
 
