@@ -742,6 +742,9 @@ Case studentCase(const Exercise& e)
     if (c.pedestrian)
         for (const auto& name : e.spec.hidden)
             c.pedestrian->inputs.erase(name);
+    // The EDR section's known true values are the answers of an EDR exercise.
+    if (c.edr)
+        c.edr->known = {};
     c.exercise = exerciseBlockText(strippedBlock(e.spec.block));
     return c;
 }

@@ -8,6 +8,7 @@
 #include "clirunner.h"
 #include "exercise/secretsearch.h"
 
+#include "casefile/casefile.h"
 #include "exercise/exercise.h"
 #include "exercise/exercisejson.h"
 #include "units/units.h"
@@ -87,6 +88,7 @@ private slots:
     void cliGradesAClass();
     void runAndCheckReadExercises();
     void writerKeepsTheBlock();
+    void stripDropsKnownTrueValues();
 };
 
 void TestExercise::galleryCoversEveryTopic()
@@ -580,6 +582,24 @@ void TestExercise::writerKeepsTheBlock()
     QVERIFY(core::readExercise(student.toStdString(), "student", m6.c.baseDir).spec.stripped);
     QCOMPARE(core::studentHiddenInputs(core::studentCase(m6)), m6.spec.hidden);
     QVERIFY(core::studentHiddenInputs(m6.c).empty());
+}
+
+void TestExercise::stripDropsKnownTrueValues()
+{
+    // An EDR case's known true values (edr.known) are an EDR exercise's answers: the
+    // student's copy, and its written file, hold none of them.
+    const QString path = kGallery + "/iptm-cg-correction.trajecta.json";
+    nlohmann::json doc = nlohmann::json::parse(readAll(path).toStdString());
+    doc["edr"]["known"] = {
+        {"dv1_cg_x", "1.04 mph"}, {"dv1_cg_y", "-6.30 mph"}, {"closing_speed", "27 mph"}};
+    const core::Exercise e = readText(doc.dump(2));
+    QVERIFY(e.c.edr && !e.c.edr->known.empty());
+    const core::Exercise s = core::stripExercise(e);
+    QVERIFY(s.c.edr);
+    QVERIFY(s.c.edr->known.empty());
+    QVERIFY(core::studentCase(e).edr->known.empty());
+    const nlohmann::json written = nlohmann::json::parse(core::writeCase(s.c));
+    QVERIFY(!written.at("edr").contains("known"));
 }
 
 QTEST_GUILESS_MAIN(TestExercise)
