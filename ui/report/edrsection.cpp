@@ -91,7 +91,7 @@ void EdrSection::prepareHistograms()
         // Three panels side by side in one figure: they read together and take a third of
         // the page three figures would.
         ReportFigure f;
-        f.aspect = panels.front()->preferredAspect() / double(panels.size()) * 1.25;
+        f.aspect = panels.front()->preferredAspect() / double(panels.size()) * 1.65;
         f.paint = [panels](QPainter& p, const QRectF& r) {
             const double w = r.width() / double(panels.size());
             for (std::size_t k = 0; k < panels.size(); ++k)

@@ -5,6 +5,7 @@
 
 #include "document/unitformat.h"
 #include "output/diagnostictext.h"
+#include "render/displayunits.h"
 
 #include <QRegularExpression>
 
@@ -14,14 +15,17 @@ namespace trajecta::ui {
 
 QString ReportText::symbol(const QString& symbol)
 {
-    QString s = symbol;
-    static const std::pair<const char*, const char*> greek[] = {
-        {"theta", "\u03b8"}, {"alpha", "\u03b1"}, {"tau", "\u03c4"},
-        {"mu", "\u03bc"},    {"phi", "\u03c6"},
-    };
-    for (const auto& [name, letter] : greek)
-        s.replace(QLatin1String(name), QString::fromUtf8(letter));
-    return s;
+    return render::symbolText(symbol);
+}
+
+QString ReportText::printedUnit(const QString& text)
+{
+    // The case file's ASCII unit names ("slug*ft^2", "m/s^2") as a printed page writes them.
+    QString t = text;
+    t.replace(QLatin1String("^2"), QStringLiteral("\u00b2"));
+    t.replace(QLatin1String("^3"), QStringLiteral("\u00b3"));
+    t.replace(QLatin1Char('*'), QChar(0x00b7));
+    return t;
 }
 
 QString ReportText::number(double x)
@@ -50,7 +54,7 @@ QString ReportText::quantity(double si, core::Dimension d, core::UnitSystem unit
     // A residual that rounds to zero prints as 0, not -0.
     if (std::abs(core::fromSI(si, unit)) < 0.5 * std::pow(10.0, -decimals))
         si = 0.0;
-    return qs(core::formatQuantity(si, unit, decimals));
+    return printedUnit(qs(core::formatQuantity(si, unit, decimals)));
 }
 
 QString ReportText::value(double si, core::Dimension d, core::UnitSystem units,
@@ -60,7 +64,7 @@ QString ReportText::value(double si, core::Dimension d, core::UnitSystem units,
     if (unit.empty())
         return number(si);
     const QString n = number(core::fromSI(si, unit));
-    return std::isfinite(si) ? n + ' ' + qs(unit) : n;
+    return std::isfinite(si) ? n + ' ' + printedUnit(qs(unit)) : n;
 }
 
 QString ReportText::diagnostic(const core::Diagnostic& d, core::UnitSystem units)

@@ -25,6 +25,8 @@ public:
     static QString qs(const std::string& s) { return QString::fromStdString(s); }
     /// The papers' symbols in plain Unicode ("tau_c" -> "τ_c", "theta" -> "θ").
     static QString symbol(const QString& symbol);
+    /// A unit as printed: "slug*ft^2" -> "slug·ft²", "m/s^2" -> "m/s²".
+    static QString printedUnit(const QString& text);
     /// A number already in its display unit, with decimals for its size ("–" when not
     /// finite; never "-0").
     static QString number(double x);
