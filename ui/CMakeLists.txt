@@ -18,6 +18,7 @@ add_library(trajecta_ui_document STATIC
   document/analysisrunner.h document/analysisrunner.cpp
   document/casedocument.h document/casedocument.cpp
   document/filesafety.h document/filesafety.cpp
+  document/pulsefiles.h document/pulsefiles.cpp
   document/autosave.h document/autosave.cpp
   document/pedestrianeditcommand.h document/pedestrianeditcommand.cpp
   document/edreditcommand.h document/edreditcommand.cpp)
@@ -78,7 +79,8 @@ target_compile_definitions(trajecta_report PRIVATE
 # Edit > Settings (settings/) and Help > About (about/: version, build, licence with the
 # LICENSE text compiled in, components and their licences, the methods' citations).
 add_library(trajecta_ui_settings STATIC settings/settingsdialog.h settings/settingsdialog.cpp)
-target_link_libraries(trajecta_ui_settings PUBLIC trajecta_ui_document Qt6::Widgets)
+target_link_libraries(trajecta_ui_settings PUBLIC trajecta_ui_document Qt6::Widgets
+  PRIVATE trajecta_ui_i18n)
 add_library(trajecta_ui_about STATIC about/aboutdialog.h about/aboutdialog.cpp)
 target_include_directories(trajecta_ui_about PUBLIC ${TRAJECTA_UI_INCLUDE_DIR})
 target_link_libraries(trajecta_ui_about
@@ -99,11 +101,16 @@ target_link_libraries(trajecta_ui
   PUBLIC trajecta_ui_panels trajecta_ui_edr trajecta_report Qt6::Widgets
   PRIVATE Qt6::PrintSupport)
 
-# The bundled examples, embedded so that the program opens S8 with no file given.
+# The bundled examples, embedded so that the program opens S8 with no file given; File > Open
+# Example copies one with the pulse tables to disk (document/pulsefiles.h).
 set(TRAJECTA_EXAMPLE_FILES
   arc-csi-2017-s8.trajecta.json
   arc-csi-2017-m6.trajecta.json
-  arc-csi-2017-s2a.trajecta.json)
+  arc-csi-2017-s2a.trajecta.json
+  rider-vault-2017.trajecta.json
+  iptm2018-test3.trajecta.json
+  iptm2018-test3-edr-A.csv
+  iptm2018-test3-edr-C.csv)
 list(TRANSFORM TRAJECTA_EXAMPLE_FILES PREPEND "${PROJECT_SOURCE_DIR}/resources/examples/"
      OUTPUT_VARIABLE TRAJECTA_EXAMPLE_FILES_ABS)
 qt_add_resources(trajecta_ui "examples"
@@ -158,4 +165,12 @@ qt_add_translations(trajecta_ui
            "${PROJECT_SOURCE_DIR}/translations/trajecta_es.ts"
   SOURCES ${TRAJECTA_TRANSLATED_SOURCES}
   LUPDATE_OPTIONS -no-obsolete -tr-function-alias QT_TRANSLATE_NOOP+=TRAJECTA_TRANSLATE_NOOP
+    -tr-function-alias QT_TRANSLATE_N_NOOP+=TRAJECTA_TRANSLATE_N_NOOP
   RESOURCE_PREFIX "/i18n")
+# English needs only its plural forms ("1 sample", "2 samples"): trajecta_en.ts holds the
+# messages with %n and nothing else (refresh it with `lupdate -pluralonly`), so it is not
+# among the files above that update_translations refreshes whole.
+qt_add_lrelease(trajecta_ui_i18n TS_FILES "${PROJECT_SOURCE_DIR}/translations/trajecta_en.ts"
+  QM_FILES_OUTPUT_VARIABLE TRAJECTA_EN_QM)
+qt_add_resources(trajecta_ui_i18n "i18n_en" PREFIX "/i18n" BASE "${CMAKE_CURRENT_BINARY_DIR}"
+  FILES ${TRAJECTA_EN_QM})

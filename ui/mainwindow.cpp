@@ -4,10 +4,15 @@
 #include "mainwindow.h"
 
 #include "about/aboutdialog.h"
+#include "document/analysisrunner.h"
 #include "document/autosave.h"
 #include "document/casedocument.h"
+#include "document/pulsefiles.h"
 #include "document/settings.h"
+#include "edr/edreditorpanel.h"
+#include "edr/edrmontecarlopanel.h"
 #include "edr/edrworkspace.h"
+#include "i18n/i18n.h"
 #include "panels/fitpanel.h"
 #include "panels/parameterpanel.h"
 #include "panels/plotspanel.h"
@@ -81,6 +86,17 @@ bool confirmOverwriteChanged(QWidget* parent, const QString& path)
     return box.clickedButton() == overwrite;
 }
 
+/// The report's paper: the user's choice (Edit > Settings), else the locale's.
+QPageSize::PageSizeId reportPageSize()
+{
+    const QString paper = settings::paperSize.get();
+    if (paper == QLatin1String("A4"))
+        return QPageSize::A4;
+    if (paper == QLatin1String("Letter"))
+        return QPageSize::Letter;
+    return defaultReportPageSize();
+}
+
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new CaseDocument(this))
@@ -110,18 +126,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_doc(new CaseDoc
     updateWorkspaces();
 
     createDocks();
-    createActions();
+    createChrome();
 
     connect(m_doc, &CaseDocument::modifiedChanged, this, &QWidget::setWindowModified);
     connect(m_doc, &CaseDocument::filePathChanged, this, &MainWindow::updateTitle);
     connect(m_doc, &CaseDocument::detailsChanged, this, &MainWindow::updateTitle);
-    // The scene's cursor readout in the status bar: a message there never sizes the window.
-    connect(m_scene, &SceneView::readout, this, [this](const QString& text) {
-        if (text.isEmpty())
-            statusBar()->clearMessage();
-        else
-            statusBar()->showMessage(text);
-    });
+    connectScene();
     connect(m_doc, &CaseDocument::caseReset, this, &MainWindow::updateTitle);
     connect(m_doc, &CaseDocument::unitSystemChanged, this, [this] {
         m_imperial->setChecked(m_doc->unitSystem() == core::UnitSystem::Imperial);
@@ -167,8 +177,19 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::createDocks()
 {
+    // Called again on a language switch: the docks stay (and with them the layout), their
+    // titles and panels are made anew.
+    const bool first =
+        !findChild<QDockWidget*>(QStringLiteral("ParametersDock"), Qt::FindDirectChildrenOnly);
     auto dock = [this](const QString& title, const QString& name, QWidget* w,
                        Qt::DockWidgetArea area) {
+        if (auto* d = findChild<QDockWidget*>(name, Qt::FindDirectChildrenOnly)) {
+            d->setWindowTitle(title);
+            QWidget* old = d->widget();
+            d->setWidget(w);
+            delete old;
+            return d;
+        }
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
         d->setWidget(w);
@@ -176,16 +197,7 @@ void MainWindow::createDocks()
         return d;
     };
     m_parameters = new ParameterPanel(m_doc);
-    auto* scroll = new QScrollArea;
-    scroll->setObjectName(QStringLiteral("ParametersScroll"));
-    scroll->setWidget(m_parameters);
-    scroll->setWidgetResizable(true);
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    // As wide as the panel needs with its vertical scroll bar, so that nothing is clipped
-    // and tabbing never scrolls a group sideways.
-    scroll->setMinimumWidth(m_parameters->minimumSizeHint().width() +
-                            scroll->style()->pixelMetric(QStyle::PM_ScrollBarExtent) +
-                            2 * scroll->frameWidth() + 2);
+    QScrollArea* scroll = parameterScrollArea(m_parameters);
     scroll->setAccessibleName(tr("Parameters"));
     dock(tr("Parameters"), QStringLiteral("ParametersDock"), scroll, Qt::LeftDockWidgetArea);
 
@@ -196,6 +208,8 @@ void MainWindow::createDocks()
     auto* fit = dock(tr("Fit"), QStringLiteral("FitDock"), m_fit, Qt::RightDockWidgetArea);
     m_solve = new SolvePanel(m_doc);
     auto* solve = dock(tr("Solve"), QStringLiteral("SolveDock"), m_solve, Qt::RightDockWidgetArea);
+    if (!first)
+        return;
     tabifyDockWidget(results, fit);
     tabifyDockWidget(fit, solve);
     results->raise();
@@ -350,11 +364,16 @@ QStringList MainWindow::exampleNames()
 
 bool MainWindow::openExample(const QString& fileName)
 {
-    QFile f(QStringLiteral(":/examples/") + fileName);
-    if (!f.open(QIODevice::ReadOnly))
-        return false;
+    // From a copy on disk, as an untitled case: the core reads pulse tables from files
+    // beside the case, and Save asks where the investigator's copy goes.
     QString error;
-    if (!m_doc->openText(f.readAll(), fileName, &error)) {
+    const QString copy = extractExample(fileName, &error);
+    QFile f(copy);
+    if (copy.isEmpty() || !f.open(QIODevice::ReadOnly)) {
+        QMessageBox::warning(this, tr("Example"), error);
+        return false;
+    }
+    if (!m_doc->openText(f.readAll(), fileName, &error, QFileInfo(copy).absolutePath())) {
         QMessageBox::warning(this, tr("Example"), error);
         return false;
     }
@@ -548,7 +567,10 @@ void MainWindow::workspaceChanged(int index)
 ReportOptions MainWindow::reportOptions() const
 {
     ReportOptions o;
+    // The Monte Carlo of the user's defaults where the case sets none, as in the document.
+    o.run = desktopRunOptions(m_doc->caseData());
     o.run.units = m_doc->unitSystem();
+    o.pageSize = reportPageSize();
     o.caseFileName = m_doc->filePath().isEmpty() ? m_doc->displayName()
                                                  : QFileInfo(m_doc->filePath()).fileName();
     return o;
@@ -600,7 +622,7 @@ void MainWindow::exportReport()
 void MainWindow::printReport()
 {
     QPrinter printer(QPrinter::HighResolution);
-    printer.setPageSize(QPageSize(defaultReportPageSize()));
+    printer.setPageSize(QPageSize(reportPageSize()));
     printer.setDocName(m_doc->displayName());
     QPrintDialog dialog(&printer, this);
     dialog.setWindowTitle(tr("Print Report"));
@@ -643,7 +665,7 @@ void MainWindow::resetLayout()
     if (auto* centre = findChild<QSplitter*>(QStringLiteral("CentreSplitter")))
         centre->setSizes(m_defaultCentreSizes);
     if (auto* params = findChild<QDockWidget*>(QStringLiteral("ParametersDock")))
-        resizeDocks({params}, {params->widget()->minimumWidth()}, Qt::Horizontal);
+        resizeDocks({params}, {params->widget()->minimumSizeHint().width()}, Qt::Horizontal);
     if (auto* results = findChild<QDockWidget*>(QStringLiteral("ResultsDock")))
         resizeDocks({results}, {std::min(400, width() / 4)}, Qt::Horizontal);
     if (!isMaximized() && !isFullScreen())
@@ -703,7 +725,7 @@ void MainWindow::showManual()
 void MainWindow::printPreview()
 {
     QPrinter printer(QPrinter::HighResolution);
-    printer.setPageSize(QPageSize(defaultReportPageSize()));
+    printer.setPageSize(QPageSize(reportPageSize()));
     printer.setDocName(m_doc->displayName());
     QPrintPreviewDialog dialog(&printer, this);
     dialog.setWindowTitle(tr("Print Preview"));
@@ -736,10 +758,130 @@ void MainWindow::showSettings()
         } catch (const std::exception&) {
         }
     }
+    // At once: every window and dialog of the program hears QEvent::LanguageChange.
+    if (c.language)
+        installTranslatorsFromSettings();
     if (c.recentFilesLength)
         updateRecentMenu();
     if (c.autosaveInterval)
         m_autosave->setIntervalSeconds(settings::autosaveIntervalSeconds.get());
+}
+
+void MainWindow::createChrome()
+{
+    // What createActions() adds to this window directly (actions, action groups, the tool
+    // bar, the New menu), so that a language switch replaces exactly that.
+    QMenuBar* bar = menuBar();
+    const QObjectList before = children();
+    createActions();
+    for (QObject* o : children())
+        if (o != bar && !before.contains(o))
+            m_chrome << o;
+}
+
+void MainWindow::connectScene()
+{
+    // The scene's cursor readout in the status bar: a message there never sizes the window.
+    connect(m_scene, &SceneView::readout, this, [this](const QString& text) {
+        if (text.isEmpty())
+            statusBar()->clearMessage();
+        else
+            statusBar()->showMessage(text);
+    });
+}
+
+void MainWindow::changeEvent(QEvent* e)
+{
+    // Once per switch, after the event has gone through the widgets (a switch removes and
+    // installs translators, and each sends one).
+    if (e->type() == QEvent::LanguageChange && !m_retranslatePending) {
+        m_retranslatePending = true;
+        QMetaObject::invokeMethod(this, &MainWindow::retranslate, Qt::QueuedConnection);
+    }
+    QMainWindow::changeEvent(e);
+}
+
+void MainWindow::retranslate()
+{
+    if (m_doc->isAnalysing()) {
+        // The panels show the analysis' progress: they are made anew once it has finished.
+        connect(
+            m_doc, &CaseDocument::fullAnalysisFinished, this,
+            [this] {
+                QMetaObject::invokeMethod(this, &MainWindow::retranslate, Qt::QueuedConnection);
+            },
+            Qt::SingleShotConnection);
+        return;
+    }
+    m_retranslatePending = false;
+    // The findings first, so that the new panels show them in the new language.
+    m_doc->retranslate();
+    const QByteArray state = saveState();
+    const QSize size = this->size();
+    const SolvePanel::Mode solveMode = m_solve->mode();
+    createDocks();
+    m_solve->setMode(solveMode);
+    rebuildCentre();
+    rebuildEdrWorkspace();
+    for (const QPointer<QObject>& o : std::as_const(m_chrome)) {
+        if (auto* tb = qobject_cast<QToolBar*>(o.data()))
+            removeToolBar(tb);
+        delete o.data();
+    }
+    m_chrome.clear();
+    menuBar()->clear();
+    qDeleteAll(menuBar()->findChildren<QMenu*>(Qt::FindDirectChildrenOnly));
+    createChrome();
+    restoreState(state);
+    resize(size); // new panels must not grow the window (beyond what their minimum needs)
+    m_workspaces->setTabText(0, tr("Pedestrian"));
+    m_workspaces->setTabText(1, tr("EDR"));
+    updateWorkspaces();
+    updateTitle();
+    updateRecentMenu();
+    // The fit and solve panels show a full analysis when the document announces it: the
+    // new ones hear of the one the document holds.
+    if (m_doc->hasFullAnalysis())
+        emit m_doc->fullAnalysisFinished(true);
+}
+
+void MainWindow::rebuildCentre()
+{
+    auto* centre = findChild<QSplitter*>(QStringLiteral("CentreSplitter"));
+    m_scene = new SceneView(m_doc);
+    m_plots = new PlotsPanel(m_doc);
+    delete centre->replaceWidget(0, m_scene);
+    delete centre->replaceWidget(1, m_plots);
+    connectScene();
+}
+
+bool MainWindow::rebuildEdrWorkspace()
+{
+    // A Monte Carlo result (or run) lives in its panel, not in the document: that is kept.
+    if (m_edr->monteCarlo()->isRunning() || m_edr->monteCarlo()->result())
+        return false;
+    const QByteArray state = m_edr->saveState();
+    const int vehicle = m_edr->vehicles()->current();
+    const int recorder = m_edr->recorders()->current();
+    const int current = m_workspaces->currentIndex();
+    EdrWorkspace* old = m_edr;
+    {
+        const QSignalBlocker block(m_workspaces);
+        m_edr = new EdrWorkspace(m_doc);
+        // A hidden page does not set the window's minimum (workspaceChanged()).
+        if (current != 1)
+            m_edr->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
+        m_workspaces->removeTab(1);
+        m_workspaces->insertTab(1, m_edr, tr("EDR"));
+        m_workspaces->setCurrentIndex(current);
+    }
+    delete old;
+    m_edr->restoreState(state);
+    if (vehicle >= 0)
+        m_edr->setVehicle(vehicle);
+    if (recorder >= 0)
+        m_edr->selectRecorder(recorder);
+    return true;
 }
 
 bool MainWindow::offerRecovery()

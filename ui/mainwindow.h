@@ -8,6 +8,7 @@
 // the file actions; each panel knows only the document.
 
 #include <QMainWindow>
+#include <QPointer>
 
 #include <memory>
 
@@ -80,6 +81,7 @@ public:
     void showSettings();
 
 protected:
+    void changeEvent(QEvent* e) override;
     void closeEvent(QCloseEvent* e) override;
     void dragEnterEvent(QDragEnterEvent* e) override;
     void dropEvent(QDropEvent* e) override;
@@ -87,6 +89,16 @@ protected:
 private:
     void createActions();
     void createDocks();
+    /// createActions(), remembering what it added, so that a language switch can replace it.
+    void createChrome();
+    /// The window in the language now installed (QEvent::LanguageChange): menus, tool bar,
+    /// dock and tab titles and the panels, made anew from the document; the layout, the
+    /// current tab, the selections, the unit system and the undo stack stay.
+    void retranslate();
+    void rebuildCentre();
+    /// False when the EDR workspace was kept: its Monte Carlo panel holds a result or a run.
+    bool rebuildEdrWorkspace();
+    void connectScene();
     void updateTitle();
     void updateRecentMenu();
     void addRecentFile(const QString& path);
@@ -127,6 +139,8 @@ private:
     QList<QDockWidget*> m_pedestrianDocks; ///< the docks that were open when the EDR tab came
     QByteArray m_defaultState;
     QList<int> m_defaultCentreSizes;
+    QList<QPointer<QObject>> m_chrome; ///< what createActions() added to the window
+    bool m_retranslatePending = false;
 };
 
 } // namespace trajecta::ui

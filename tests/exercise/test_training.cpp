@@ -9,6 +9,8 @@
 
 #include "document/casedocument.h"
 #include "mainwindow.h"
+#include "panels/parameterpanel.h"
+#include "panels/quantityrow.h"
 #include "training/taskpanel.h"
 #include "training/traininggallery.h"
 
@@ -78,6 +80,7 @@ private slots:
     void galleryListsTheBundledExercises();
     void studentModeHidesTheSecrets();
     void taskPanelChecksHintsRevealsAndExports();
+    void trainerSaveKeepsTheBlock();
 };
 
 void TestTraining::initTestCase()
@@ -103,12 +106,10 @@ void TestTraining::galleryListsTheBundledExercises()
 void TestTraining::studentModeHidesTheSecrets()
 {
     const std::vector<core::Exercise> all = ui::bundledExercises();
-    // Not yet "fitting the model": the parameter panel shows each input's published range
-    // from the rule table ("published 0.64 - 0.75" for a0), whose ends are the ARC-CSI tests'
-    // own fitted values; hiding them needs the panel's "?" for hidden inputs.
-    for (const char* title : {"test M6 from the throw distance", "reading an uncertainty range",
-                              "forward projection"}) {
-        const core::Exercise& e = exerciseNamed(all, title);
+    // Every exercise: the hidden inputs show "?" and are locked, their published ranges
+    // (whose ends are the ARC-CSI tests' own fitted values) are not shown, and the document
+    // does not run the solve or fit that would find them.
+    for (const core::Exercise& e : all) {
         ui::MainWindow window;
         window.resize(1600, 1000);
         window.show();
@@ -118,6 +119,15 @@ void TestTraining::studentModeHidesTheSecrets()
         for (const auto& name : e.spec.hidden)
             QVERIFY(!window.document()->caseData().pedestrian->inputs.count(name));
         QVERIFY(window.findChild<ui::TaskPanel*>());
+        QVERIFY(window.document()->isStudentMode());
+        QVERIFY(!window.document()->isAnalysing() && !window.document()->hasFullAnalysis());
+        QCOMPARE(window.document()->hiddenInputs(), e.spec.hidden);
+        for (const auto& name : e.spec.hidden) {
+            const ui::QuantityRow* row = window.findChild<ui::ParameterPanel*>()->inputRow(name);
+            QVERIFY(row && row->isConcealed());
+            QCOMPARE(row->spinBox()->text(), QStringLiteral("?"));
+            QVERIFY(!row->spinBox()->isEnabled());
+        }
         const QByteArray texts = windowTexts(&window);
         for (const Secret& s : secretsOf(e)) {
             const QString found = foundForm(texts, s.si, s.dimension);
@@ -177,6 +187,38 @@ void TestTraining::taskPanelChecksHintsRevealsAndExports()
     student.answerField(0)->setText("31 mph");
     student.check(0);
     QVERIFY(student.feedback(0)->text().contains("trainer's copy"));
+}
+
+void TestTraining::trainerSaveKeepsTheBlock()
+{
+    // A trainer opens an exercise file as a case, edits it and saves: the exercise block
+    // is written back byte for byte, and the file is still the exercise, graded as before.
+    QTemporaryDir dir;
+    for (const char* name : {"m6-throw-distance", "iptm-pulse-end"}) {
+        const QString source =
+            QStringLiteral(TRAJECTA_SOURCE_DIR "/resources/exercises/%1.trajecta.json").arg(name);
+        QFile in(source);
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        const QByteArray original = in.readAll();
+        const QByteArray block = original.mid(original.indexOf("\n  \"exercise\": {"));
+        ui::CaseDocument doc;
+        QString error;
+        QVERIFY2(doc.open(source, &error), qPrintable(error));
+        QVERIFY(!doc.isStudentMode() && doc.hiddenInputs().empty());
+        doc.setDetails({QStringLiteral("Edited exercise"), QStringLiteral("A. Trainer"),
+                        QStringLiteral("2026-12-16"), QString()});
+        const QString saved = dir.filePath(QStringLiteral("%1.trajecta.json").arg(name));
+        QVERIFY2(doc.save(saved, &error), qPrintable(error));
+        QFile out(saved);
+        QVERIFY(out.open(QIODevice::ReadOnly));
+        const QByteArray bytes = out.readAll();
+        QVERIFY(bytes.contains("A. Trainer"));
+        QVERIFY2(bytes.endsWith(block), bytes.right(200).constData());
+        const core::Exercise before = core::readExerciseFile(source.toStdString());
+        const core::Exercise after = core::readExerciseFile(saved.toStdString());
+        QCOMPARE(after.c.title, std::string("Edited exercise"));
+        QCOMPARE(core::expectedAnswers(after), core::expectedAnswers(before));
+    }
 }
 
 QTEST_MAIN(TestTraining)

@@ -7,7 +7,9 @@
 #include "document/diagnostictext.h"
 #include "document/edreditcommand.h"
 #include "document/pedestrianeditcommand.h"
+#include "document/pulsefiles.h"
 #include "document/unitformat.h"
+#include "exercise/exercise.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -108,7 +110,7 @@ void CaseDocument::newCase()
 bool CaseDocument::open(const QString& path, QString* error)
 {
     try {
-        core::Case c = core::readCaseFile(path.toStdString());
+        core::Case c = core::readCaseOrExerciseFile(path.toStdString());
         if (!c.pedestrian && !c.edr) {
             if (error)
                 *error = tr("%1 holds neither a pedestrian nor an EDR analysis.").arg(path);
@@ -123,10 +125,12 @@ bool CaseDocument::open(const QString& path, QString* error)
     }
 }
 
-bool CaseDocument::openText(const QByteArray& text, const QString& name, QString* error)
+bool CaseDocument::openText(const QByteArray& text, const QString& name, QString* error,
+                            const QString& folder)
 {
     try {
-        core::Case c = core::readCase(text.toStdString(), name.toStdString());
+        core::Case c =
+            core::readCaseOrExercise(text.toStdString(), name.toStdString(), folder.toStdString());
         if (!c.pedestrian && !c.edr) {
             if (error)
                 *error = tr("%1 holds neither a pedestrian nor an EDR analysis.").arg(name);
@@ -154,7 +158,8 @@ bool CaseDocument::save(const QString& path, QString* error)
     // The previous version first, then the new one, each replaced only once complete: a
     // failure at any point leaves the case file as it was.
     const QString abs = QFileInfo(path).absoluteFilePath();
-    if (!keepBackup(abs, error) || !writeFileAtomically(abs, text, error))
+    if (!carryPulseFiles(m_case, QFileInfo(abs).absolutePath(), error) || !keepBackup(abs, error) ||
+        !writeFileAtomically(abs, text, error))
         return false;
     m_diskStamp = diskStamp(abs, text);
     if (abs != m_path) {
@@ -185,7 +190,7 @@ bool CaseDocument::restoreRecovered(const QByteArray& caseText, const QString& p
         const std::filesystem::path base =
             path.isEmpty() ? std::filesystem::path()
                            : std::filesystem::path(info.absolutePath().toStdString());
-        reset(core::readCase(caseText.toStdString(), name, base), path);
+        reset(core::readCaseOrExercise(caseText.toStdString(), name, base), path);
     } catch (const std::exception& e) {
         if (error)
             *error = QString::fromStdString(e.what());
@@ -219,11 +224,16 @@ void CaseDocument::reset(core::Case c, const QString& path)
     m_undo->clear();
     m_undo->setClean();
     m_savedUnits = m_case.units;
+    // Fixed at open: a value the student's fit finds and applies stays hidden in the panels.
+    m_student = core::isStudentCase(m_case);
+    m_hidden = core::studentHiddenInputs(m_case);
     evaluate();
     evaluateEdr();
     // A case that leaves inputs to its fit or solve has forward outputs only after them: run
-    // them at once, as `trajecta-cli run` would.
-    if (m_case.pedestrian && !m_forward.outputs && !core::hasError(m_forward.diagnostics) &&
+    // them at once, as `trajecta-cli run` would; not in student mode, where they would find
+    // the answers the student is to find.
+    if (m_case.pedestrian && !m_student && !m_forward.outputs &&
+        !core::hasError(m_forward.diagnostics) &&
         (m_case.pedestrian->fit || m_case.pedestrian->solve))
         startFullAnalysis();
     emit filePathChanged();
@@ -486,6 +496,15 @@ void CaseDocument::evaluate()
     if (!m_forward.inputs)
         m_caseInputs = caseValues(pedestrian());
     wordDiagnostics();
+}
+
+void CaseDocument::retranslate()
+{
+    wordDiagnostics();
+    m_edrTexts.clear();
+    if (m_case.edr)
+        for (const core::Diagnostic& d : m_edrAnalysis.allDiagnostics())
+            m_edrTexts << diagnosticMessage(d, m_case.units);
 }
 
 void CaseDocument::wordDiagnostics()

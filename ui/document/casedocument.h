@@ -27,6 +27,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace trajecta::ui {
 
@@ -46,6 +47,12 @@ public:
     /// then an empty section that the pedestrian workspace does not show.
     const core::PedestrianCase& pedestrian() const;
     bool hasPedestrian() const { return m_case.pedestrian.has_value(); }
+    /// Student mode (docs/exercises.md): the case is a student's copy of an exercise. The
+    /// document then does not run the fit or solve that would find the hidden inputs when the
+    /// case opens (the student runs them), and the panels show hiddenInputs() as "?".
+    bool isStudentMode() const { return m_student; }
+    /// In student mode, the inputs the exercise hides that the case has no value for.
+    const std::vector<std::string>& hiddenInputs() const { return m_hidden; }
     QUndoStack* undoStack() const { return m_undo; }
 
     // Files. Errors come back as text naming the file and the JSON location.
@@ -56,10 +63,13 @@ public:
     bool isModified() const { return !m_undo->isClean() || m_case.units != m_savedUnits; }
     void newCase();
     bool open(const QString& path, QString* error);
-    /// Loads case text that has no file (the bundled example): Save asks for a name.
-    bool openText(const QByteArray& text, const QString& name, QString* error);
+    /// Loads case text that has no file (the bundled example): Save asks for a name. Pulse
+    /// tables named in it are read relative to `folder` (document/pulsefiles.h).
+    bool openText(const QByteArray& text, const QString& name, QString* error,
+                  const QString& folder = QString());
     /// Writes the case atomically (document/filesafety.h), keeping the file it replaces as
     /// NAME.trajecta.json~; on failure the file on disk is untouched and `error` says why.
+    /// Into another folder, the pulse tables the case names go with it.
     bool save(const QString& path, QString* error);
     bool revert(QString* error);
     /// True when filePath() was changed on disk by someone else since it was opened or last
@@ -126,6 +136,9 @@ public:
     /// The unit system the case is shown in: a view of the same SI values.
     core::UnitSystem unitSystem() const { return m_case.units; }
     void setUnitSystem(core::UnitSystem system);
+    /// Words the findings again in the language now installed (after QEvent::LanguageChange);
+    /// the values stay, so no signal is sent.
+    void retranslate();
 
     core::ImpactType impactType() const { return pedestrian().impact; }
     /// The input as written in the case, or nullopt when absent (a2, g take defaults).
@@ -230,6 +243,8 @@ private:
     core::UnitSystem m_savedUnits = core::UnitSystem::Imperial; ///< as the file has it
     core::EdrAnalysis m_edrAnalysis;
     QStringList m_edrTexts;
+    bool m_student = false;
+    std::vector<std::string> m_hidden; ///< student mode's hidden inputs, fixed at open
 };
 
 } // namespace trajecta::ui

@@ -10,7 +10,9 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -149,7 +151,8 @@ void EdrEditorPanel::addField(Field f, const QString& symbol, const QString& lab
     spec.name = f.key;
     spec.symbol = symbol;
     spec.label = label;
-    spec.definition = QString::fromLatin1(core::edrInputRule(f.rule).label);
+    // The rule table's label in the interface language (context "Quantity", translations/).
+    spec.definition = QCoreApplication::translate("Quantity", core::edrInputRule(f.rule).label);
     spec.dimension = d;
     spec.rangeLo = spec.rangeHi = kNaN;
     spec.optional = f.optional;
@@ -190,7 +193,8 @@ void EdrEditorPanel::edit(Field& f, std::optional<core::UncertainQuantity> q, co
     if (q && !inside(rule, *q)) {
         // Refused here, as the case reader would refuse it: the case keeps its value.
         f.row->setMessage(tr("%1 %2; the case keeps its value.")
-                              .arg(QString::fromLatin1(rule.label), outsideText(rule)),
+                              .arg(QCoreApplication::translate("Quantity", rule.label),
+                                   outsideText(rule)),
                           true);
         return;
     }
@@ -303,9 +307,13 @@ void EdrEditorPanel::buildRecorders()
     m_dropPulse = new QPushButton(tr("Use the Delta-V Values"));
     m_add = new QPushButton(tr("Add Recorder"));
     m_remove = new QPushButton(tr("Remove Recorder"));
-    auto* buttons = new QHBoxLayout;
-    for (QPushButton* b : {m_import, m_dropPulse, m_add, m_remove})
-        buttons->addWidget(b);
+    // Two by two: in one row (459 px in English, more in German) they widened the panel
+    // past its 400 px dock, and the dock's scroll area cut them off.
+    auto* buttons = new QGridLayout;
+    buttons->addWidget(m_import, 0, 0);
+    buttons->addWidget(m_dropPulse, 0, 1);
+    buttons->addWidget(m_add, 1, 0);
+    buttons->addWidget(m_remove, 1, 1);
     m_rows->addLayout(buttons);
     connect(m_import, &QPushButton::clicked, this,
             [this] { emit importPulseRequested(m_current); });

@@ -14,12 +14,37 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace trajecta::ui {
 
 namespace {
+class PanelScrollArea : public QScrollArea {
+public:
+    QSize minimumSizeHint() const override
+    {
+        QSize s = QScrollArea::minimumSizeHint();
+        if (widget())
+            s.setWidth(widget()->minimumSizeHint().width() +
+                       verticalScrollBar()->sizeHint().width() + 2 * frameWidth());
+        return s;
+    }
+
+protected:
+    bool eventFilter(QObject* o, QEvent* e) override
+    {
+        // The panel's minimum changed: the dock around this area has to hear of it.
+        if (o == widget() && e->type() == QEvent::LayoutRequest)
+            updateGeometry();
+        return QScrollArea::eventFilter(o, e);
+    }
+};
+
 /// A row's name, symbol, label, definition, dimension and step from its description (an
 /// input's or a measurement's: both carry the core's name-table entry).
 template <class Description> QuantityRow::Spec describedSpec(const Description& d)
@@ -184,8 +209,11 @@ void ParameterPanel::refreshAll()
 
 void ParameterPanel::refreshInput(const std::string& name)
 {
-    if (QuantityRow* row = inputRow(name))
+    if (QuantityRow* row = inputRow(name)) {
+        const auto& hidden = m_doc->hiddenInputs();
+        row->setConcealed(std::find(hidden.begin(), hidden.end(), name) != hidden.end());
         row->setQuantity(m_doc->input(name), m_doc->inputSI(name));
+    }
 }
 
 void ParameterPanel::refreshMeasured()
@@ -245,6 +273,17 @@ void ParameterPanel::refreshMessages()
     };
     show(m_inputs, "inputs");
     show(m_measured, "measured");
+}
+
+QScrollArea* parameterScrollArea(ParameterPanel* panel)
+{
+    auto* scroll = new PanelScrollArea;
+    scroll->setObjectName(QStringLiteral("ParametersScroll"));
+    scroll->setWidget(panel);
+    scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOn);
+    return scroll;
 }
 
 } // namespace trajecta::ui

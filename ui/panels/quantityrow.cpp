@@ -102,7 +102,6 @@ QuantitySpinBox* makeSpin(QWidget* parent)
     s->setRange(-kSpinLimit, kSpinLimit);
     s->setKeyboardTracking(false);
     s->setAlignment(Qt::AlignRight);
-    s->setMinimumWidth(110);
     return s;
 }
 } // namespace
@@ -249,7 +248,8 @@ QuantityRow::QuantityRow(Spec spec, QWidget* parent) : QWidget(parent), m_spec(s
         m_slider = new QSlider(Qt::Horizontal, this);
         m_slider->setRange(0, kSliderSteps);
         m_slider->setPageStep(kSliderSteps / 20);
-        m_slider->setMinimumWidth(80);
+        // Narrow enough that a German label, the value and the slider share a laptop's dock.
+        m_slider->setMinimumWidth(56);
         m_slider->setAccessibleName(tr("%1 slider").arg(m_spec.symbol));
         grid->addWidget(m_slider, 0, 3);
         connect(m_slider, &QSlider::sliderPressed, this, &QuantityRow::dragStarted);
@@ -268,8 +268,6 @@ QuantityRow::QuantityRow(Spec spec, QWidget* parent) : QWidget(parent), m_spec(s
     m_uncertainty->setAccessibleName(tr("%1 uncertainty").arg(m_spec.symbol));
     m_uncA = makeSpin(this);
     m_uncB = makeSpin(this);
-    m_uncA->setMinimumWidth(0);
-    m_uncB->setMinimumWidth(0);
     m_uncertainty->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     unc->addWidget(m_uncertainty);
     unc->addWidget(m_uncA);
@@ -338,6 +336,16 @@ void QuantityRow::setQuantity(const std::optional<core::UncertainQuantity>& q, d
     refresh();
 }
 
+void QuantityRow::setConcealed(bool concealed)
+{
+    if (concealed == m_concealed)
+        return;
+    m_concealed = concealed;
+    // The spin box's minimum shows as "?": no digit of the value, no slider position.
+    m_spin->setSpecialValueText(concealed ? QStringLiteral("?") : QString());
+    refresh();
+}
+
 void QuantityRow::setMessage(const QString& text, bool error)
 {
     m_diagnostic = text;
@@ -386,7 +394,9 @@ void QuantityRow::refresh()
         const QSignalBlocker b(m_spin);
         setSuffix(m_spin, suffix);
         m_spin->setValue(toDisplay(m_q.value.si, m_spec.dimension, m_system));
-        m_spin->setEnabled(!m_spec.optional || m_hasQuantity);
+        m_spin->setEnabled(!m_concealed && (!m_spec.optional || m_hasQuantity));
+        if (m_concealed)
+            m_spin->setValue(m_spin->minimum());
     }
     setName(m_spin, u.isEmpty()
                         ? QStringLiteral("%1, %2").arg(m_spec.symbol, m_spec.label)
@@ -394,14 +404,17 @@ void QuantityRow::refresh()
     if (m_slider) {
         const QSignalBlocker b(m_slider);
         if (!m_slider->isSliderDown())
-            m_slider->setValue(sliderPosition(m_q.value.si));
+            m_slider->setValue(m_concealed ? 0 : sliderPosition(m_q.value.si));
+        m_slider->setEnabled(!m_concealed);
     }
     if (m_present) {
         const QSignalBlocker b(m_present);
         m_present->setChecked(m_hasQuantity);
     }
     QString range;
-    if (std::isfinite(m_spec.rangeLo) && m_spec.rangeHi > m_spec.rangeLo) {
+    if (m_concealed) {
+        range = tr("hidden in this exercise");
+    } else if (std::isfinite(m_spec.rangeLo) && m_spec.rangeHi > m_spec.rangeLo) {
         const int dec = m_spec.dimension == core::Dimension::None ? 2 : 1;
         range = tr("published %1 \u2013 %2")
                     .arg(QString::number(toDisplay(m_spec.rangeLo, m_spec.dimension, m_system), 'f',
@@ -420,7 +433,9 @@ void QuantityRow::refreshUncertainty()
 {
     const QSignalBlocker b0(m_uncertainty), b1(m_uncA), b2(m_uncB);
     m_uncertainty->setCurrentIndex(indexOf(m_q.distribution));
-    m_uncertainty->setEnabled(!m_spec.optional || m_hasQuantity);
+    m_uncertainty->setEnabled(!m_concealed && (!m_spec.optional || m_hasQuantity));
+    m_uncA->setEnabled(!m_concealed);
+    m_uncB->setEnabled(!m_concealed);
     const QString u = unit();
     const QString suffix = u.isEmpty() ? QString() : QStringLiteral(" ") + u;
     const int dec = displayDecimals(m_spec.dimension);

@@ -72,6 +72,10 @@ public:
     void setUnitSystem(core::UnitSystem system);
     /// Shows `q` (or, when absent, the value the model uses, `effectiveSI`).
     void setQuantity(const std::optional<core::UncertainQuantity>& q, double effectiveSI);
+    /// Student mode (docs/exercises.md): a hidden input shows "?" and is locked, and its
+    /// published range, whose ends can be the answer, is not shown.
+    void setConcealed(bool concealed);
+    bool isConcealed() const { return m_concealed; }
     /// Inline message under the field: an error (red) or a warning (amber); "" hides it.
     void setMessage(const QString& text, bool error);
     QString message() const;
@@ -107,6 +111,7 @@ private:
     core::UnitSystem m_system = core::UnitSystem::Imperial;
     core::UncertainQuantity m_q;
     bool m_hasQuantity = false;
+    bool m_concealed = false;
     QLabel* m_symbolLabel;
     QLabel* m_nameLabel;
     QLabel* m_rangeLabel;

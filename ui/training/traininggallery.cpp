@@ -104,10 +104,10 @@ const core::Exercise* TrainingGallery::chosen() const
 bool startStudentMode(QMainWindow* window, CaseDocument* doc, const core::Exercise& exercise,
                       QString* error)
 {
-    // The document never holds a hidden value: it gets the student's case, without the
-    // solve and the fit that would find the answers as soon as it opens (the document runs
-    // them at once): the student sets them up with the solve and fit panels.
-    const std::string text = core::writeCase(core::stripExercise(exercise, false).c);
+    // The document never holds a hidden value: it gets the student's copy (pulse tables
+    // inline), whose solve and fit it does not run in student mode: the student runs them
+    // with the solve and fit panels, and the parameter panel shows the hidden inputs as "?".
+    const std::string text = core::writeCase(core::stripExercise(exercise).c);
     if (!doc->openText(QByteArray::fromStdString(text), QString::fromStdString(exercise.spec.title),
                        error))
         return false;

@@ -5,9 +5,9 @@
 
 // Help > Training Gallery: the bundled exercises (resources/exercises/, embedded) as cards
 // with title, topic and level. Opening one starts student mode: the document gets the case
-// as the student works it (the hidden inputs removed, so that no widget, plot or report can
-// show them, and without the solve and fit, which the student sets up) and a task panel is
-// docked in the window.
+// as the student works it (the student's copy: the hidden inputs removed, so that no widget,
+// plot or report can show them; its solve and fit are the student's to run) and a task
+// panel is docked in the window.
 
 #include "exercise/exercise.h"
 
