@@ -38,6 +38,9 @@ PlotsPanel::PlotsPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent)
     grid->addWidget(m_time, 0, 1);
     grid->addWidget(throwReadout, 1, 0);
     grid->addWidget(timeReadout, 1, 1);
+    // Height the splitter gives beyond the minimum goes to the plots, not to the readouts
+    // (at 1600 x 1000 a band of empty space opened between the plots and their readout).
+    grid->setRowStretch(0, 1);
     connect(m_throw, &ThrowPlot::readout, throwReadout, &QLabel::setText);
     connect(m_time, &TimePlot::readout, timeReadout, &QLabel::setText);
     m_throwReadout = throwReadout;
