@@ -317,15 +317,19 @@ void EdrHeatMapFigure::drawAxes(QPainter* p) const
     };
     ticks(m_xMin, m_xMax, true);
     ticks(m_yMin, m_yMax, false);
-    p->drawText(QRectF(m_plot.left(), m_plot.bottom() + pt(4) + fm.height(), m_plot.width(),
-                       fm.height() * 1.3),
+    // Axis titles centred on the plot but as wide as the figure allows either side of that
+    // centre: a map drawn to scale is often narrower (or lower) than its title.
+    const double xHalf = std::min(m_plot.center().x(), size().width() - m_plot.center().x());
+    p->drawText(QRectF(m_plot.center().x() - xHalf, m_plot.bottom() + pt(4) + fm.height(),
+                       2 * xHalf, fm.height() * 1.3),
                 Qt::AlignHCenter | Qt::AlignTop,
                 tr("recorder x from the CG (%1), forward \u2192").arg(lu));
+    const double yHalf = std::min(m_plot.center().y(), size().height() - m_plot.center().y());
     p->save();
     p->translate(pt(4), m_plot.center().y());
     p->rotate(-90);
-    p->drawText(QRectF(-m_plot.height() / 2, 0, m_plot.height(), fm.height() * 1.2),
-                Qt::AlignCenter, tr("y (%1), right \u2193").arg(lu));
+    p->drawText(QRectF(-yHalf, 0, 2 * yHalf, fm.height() * 1.2), Qt::AlignCenter,
+                tr("y (%1), right \u2193").arg(lu));
     p->restore();
     const bool lateral = m_data.component == EdrHeatMapData::Component::Lateral;
     const core::EdrMapScenario& s = m_data.map->scenario();

@@ -41,6 +41,7 @@ add_library(trajecta_ui_panels STATIC
   panels/quantityrow.h panels/quantityrow.cpp
   panels/tableactions.h panels/tableactions.cpp
   panels/parameterpanel.h panels/parameterpanel.cpp
+  panels/panelscrollarea.h panels/panelscrollarea.cpp
   panels/resultspanel.h panels/resultspanel.cpp
   panels/plotspanel.h panels/plotspanel.cpp
   panels/fitpanel.h panels/fitpanel.cpp

@@ -595,6 +595,13 @@ private slots:
                                 .arg(workspace)
                                 .arg(parts)));
         QVERIFY(w.width() <= 1366);
+        // And the height of a 1366 x 768 screen less a 30-px panel.
+        const int minimumHeight = w.minimumSizeHint().expandedTo(w.minimumSize()).height();
+        QVERIFY2(
+            minimumHeight <= 738,
+            qPrintable(QStringLiteral("window height %1, EDR centre %2")
+                           .arg(minimumHeight)
+                           .arg(w.edrWorkspace()->centralWidget()->minimumSizeHint().height())));
         // Every panel within the room its dock gives it: nothing cut off by the scroll area.
         QStringList cut;
         for (auto* dock : w.edrWorkspace()->findChildren<QDockWidget*>()) {
@@ -614,10 +621,6 @@ private slots:
                            .arg(room);
         }
         ui::installTranslators(QStringLiteral("en"));
-        QEXPECT_FAIL("de",
-                     "German labels make the Vehicles editor 439 px wide in its 398 px dock "
-                     "(issue 9, not done yet)",
-                     Continue);
         QVERIFY2(cut.isEmpty(), qPrintable(cut.join(QStringLiteral("; "))));
     }
 

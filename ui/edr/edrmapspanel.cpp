@@ -10,6 +10,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QVBoxLayout>
@@ -73,27 +74,32 @@ EdrMapsPanel::EdrMapsPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent)
     m_dvy->setObjectName(QStringLiteral("DvyMap"));
     for (HeatMapView* v : {m_dvx, m_dvy}) {
         v->setMouseTracking(true);
-        v->setMinimumHeight(160);
+        v->setMinimumHeight(145);
         connect(v, &HeatMapView::readout, m_readout, &QLabel::setText);
     }
 
-    auto* bar = new QHBoxLayout;
-    bar->addWidget(new QLabel(tr("Truth:")));
-    bar->addWidget(m_scenario, 2);
-    bar->addWidget(new QLabel(tr("PDOF")));
-    bar->addWidget(m_pdof);
-    bar->addWidget(new QLabel(tr("|\u0394v^CG|")));
-    bar->addWidget(m_magnitude);
-    bar->addWidget(m_magnitudeUnit);
-    // The reading's choices on a row of their own, so that the maps fit a laptop's width.
+    // The truth, its PDOF and |dv|, and the reading each on a row of their own, so that the
+    // maps fit a 1366-px laptop beside the docks in every language.
+    auto* choices = new QGridLayout;
+    choices->addWidget(new QLabel(tr("Truth:")), 0, 0);
+    choices->addWidget(m_scenario, 0, 1);
+    auto* truth = new QHBoxLayout;
+    truth->addWidget(new QLabel(tr("PDOF")));
+    truth->addWidget(m_pdof);
+    truth->addWidget(new QLabel(tr("|\u0394v^CG|")));
+    truth->addWidget(m_magnitude);
+    truth->addWidget(m_magnitudeUnit);
+    truth->addStretch(1);
+    choices->addLayout(truth, 1, 1);
     auto* reading = new QHBoxLayout;
-    reading->addWidget(new QLabel(tr("Reading:")));
     reading->addWidget(m_modification, 1);
     reading->addWidget(m_corrections);
+    choices->addWidget(new QLabel(tr("Reading:")), 2, 0);
+    choices->addLayout(reading, 2, 1);
+    choices->setColumnStretch(1, 1);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
-    layout->addLayout(bar);
-    layout->addLayout(reading);
+    layout->addLayout(choices);
     layout->addWidget(m_status);
     layout->addWidget(m_dvx, 1);
     layout->addWidget(m_dvy, 1);

@@ -10,6 +10,7 @@
 #include "edr/edrresultspanel.h"
 #include "edr/pulseimportdialog.h"
 #include "edr/vehiclediagramview.h"
+#include "panels/panelscrollarea.h"
 
 #include <QComboBox>
 #include <QDockWidget>
@@ -34,7 +35,7 @@ EdrWorkspace::EdrWorkspace(CaseDocument* doc, QWidget* parent) : QMainWindow(par
     m_vehicle->addItems({tr("Vehicle 1"), tr("Vehicle 2")});
     auto* readout = new QLabel;
     m_diagram = new VehicleDiagramView(doc);
-    m_diagram->setMinimumHeight(200);
+    m_diagram->setMinimumHeight(170);
     auto* bar = new QHBoxLayout;
     bar->addWidget(new QLabel(tr("Show")));
     bar->addWidget(m_vehicle);
@@ -53,23 +54,20 @@ EdrWorkspace::EdrWorkspace(CaseDocument* doc, QWidget* parent) : QMainWindow(par
     setCentralWidget(centre);
     connect(m_diagram, &VehicleDiagramView::readout, readout, &QLabel::setText);
 
-    const auto scrolled = [](QWidget* w) {
-        auto* s = new QScrollArea;
-        s->setWidget(w);
-        s->setWidgetResizable(true);
-        s->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-        s->setMinimumWidth(400);
-        return s;
+    // Each editor in a scroll area as wide as the editor needs (in German the vehicles'
+    // rows are wider than in English), so that no field is cut off at the dock's edge.
+    const auto scrolled = [](QWidget* w, const char* name) {
+        return panelScrollArea(w, QLatin1String(name));
     };
     m_vehicles = new EdrEditorPanel(doc, EdrEditorPanel::Part::Vehicles);
     m_recorders = new EdrEditorPanel(doc, EdrEditorPanel::Part::Recorders);
     m_settings = new EdrEditorPanel(doc, EdrEditorPanel::Part::Settings);
-    auto* v = dock(tr("Vehicles"), QStringLiteral("EdrVehiclesDock"), scrolled(m_vehicles),
-                   Qt::LeftDockWidgetArea);
-    auto* r = dock(tr("Recorders"), QStringLiteral("EdrRecordersDock"), scrolled(m_recorders),
-                   Qt::LeftDockWidgetArea);
-    auto* s = dock(tr("EDR Settings"), QStringLiteral("EdrSettingsDock"), scrolled(m_settings),
-                   Qt::LeftDockWidgetArea);
+    auto* v = dock(tr("Vehicles"), QStringLiteral("EdrVehiclesDock"),
+                   scrolled(m_vehicles, "EdrVehiclesScroll"), Qt::LeftDockWidgetArea);
+    auto* r = dock(tr("Recorders"), QStringLiteral("EdrRecordersDock"),
+                   scrolled(m_recorders, "EdrRecordersScroll"), Qt::LeftDockWidgetArea);
+    auto* s = dock(tr("EDR Settings"), QStringLiteral("EdrSettingsDock"),
+                   scrolled(m_settings, "EdrSettingsScroll"), Qt::LeftDockWidgetArea);
     tabifyDockWidget(v, r);
     tabifyDockWidget(r, s);
     r->raise();

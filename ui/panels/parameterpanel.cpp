@@ -6,6 +6,7 @@
 #include "document/casedocument.h"
 #include "document/diagnostictext.h"
 #include "document/inputdescription.h"
+#include "panels/panelscrollarea.h"
 #include "panels/quantityrow.h"
 
 #include <QCheckBox>
@@ -15,7 +16,6 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QScrollArea>
-#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
@@ -24,26 +24,6 @@
 namespace trajecta::ui {
 
 namespace {
-class PanelScrollArea : public QScrollArea {
-public:
-    QSize minimumSizeHint() const override
-    {
-        QSize s = QScrollArea::minimumSizeHint();
-        if (widget())
-            s.setWidth(widget()->minimumSizeHint().width() +
-                       verticalScrollBar()->sizeHint().width() + 2 * frameWidth());
-        return s;
-    }
-
-protected:
-    bool eventFilter(QObject* o, QEvent* e) override
-    {
-        // The panel's minimum changed: the dock around this area has to hear of it.
-        if (o == widget() && e->type() == QEvent::LayoutRequest)
-            updateGeometry();
-        return QScrollArea::eventFilter(o, e);
-    }
-};
 
 /// A row's name, symbol, label, definition, dimension and step from its description (an
 /// input's or a measurement's: both carry the core's name-table entry).
@@ -277,13 +257,7 @@ void ParameterPanel::refreshMessages()
 
 QScrollArea* parameterScrollArea(ParameterPanel* panel)
 {
-    auto* scroll = new PanelScrollArea;
-    scroll->setObjectName(QStringLiteral("ParametersScroll"));
-    scroll->setWidget(panel);
-    scroll->setWidgetResizable(true);
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOn);
-    return scroll;
+    return panelScrollArea(panel, QStringLiteral("ParametersScroll"));
 }
 
 } // namespace trajecta::ui

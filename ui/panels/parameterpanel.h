@@ -44,10 +44,7 @@ private:
     std::map<int, QGroupBox*> m_groups;
 };
 
-/// `panel` in a vertical scroll area that is always as wide as the panel needs beside its
-/// scroll bar, so that nothing is clipped and tabbing never scrolls a group sideways. The
-/// width follows the panel's minimum as it changes (polish, language, a message under a
-/// field), not the value it had when the area was made.
+/// The parameter dock's scroll area (panels/panelscrollarea.h: as wide as the panel needs).
 QScrollArea* parameterScrollArea(ParameterPanel* panel);
 
 } // namespace trajecta::ui
