@@ -397,6 +397,18 @@ struct ChunkTally {
     std::array<double, kEdrOutputCount> lo, hi;
 };
 
+ChunkTally chunkTally(std::size_t accepted, std::size_t failed, std::size_t cut, const double* lo,
+                      const double* hi)
+{
+    ChunkTally tally;
+    tally.accepted = accepted;
+    tally.failed = failed;
+    tally.cut = cut;
+    std::copy(lo, lo + kEdrOutputCount, tally.lo.begin());
+    std::copy(hi, hi + kEdrOutputCount, tally.hi.begin());
+    return tally;
+}
+
 // Samples [begin, end) from the stream (seed, chunk) one by one (the reference);
 // `sink(v)` receives the outputs of every accepted sample, in sample order.
 template <class Sink>
@@ -406,8 +418,7 @@ ChunkTally runChunkReference(const Kernel& kernel, std::uint64_t seed, std::uint
     // A local copy: the compiler then knows the output stores cannot change it.
     const Kernel k = kernel;
     RandomStream rng(seed, chunk);
-    ChunkTally tally;
-    // Local extremes and counts, not the returned tally's: the output stores cannot alias them.
+    // Local extremes and counts, not a returned tally's: the output stores cannot alias them.
     double lo[kEdrOutputCount], hi[kEdrOutputCount];
     std::fill(lo, lo + kEdrOutputCount, kHuge);
     std::fill(hi, hi + kEdrOutputCount, -kHuge);
@@ -435,12 +446,7 @@ ChunkTally runChunkReference(const Kernel& kernel, std::uint64_t seed, std::uint
         sink(v);
         ++accepted;
     }
-    tally.accepted = accepted;
-    tally.failed = failed;
-    tally.cut = cut;
-    std::copy(lo, lo + kEdrOutputCount, tally.lo.begin());
-    std::copy(hi, hi + kEdrOutputCount, tally.hi.begin());
-    return tally;
+    return chunkTally(accepted, failed, cut, lo, hi);
 }
 
 // The same samples in blocks of kEdrBlock: the block's uniforms in one go, its inputs
@@ -487,13 +493,7 @@ ChunkTally runChunkBlocked(const Kernel& kernel, std::uint64_t seed, std::uint64
             ++accepted;
         }
     }
-    ChunkTally tally;
-    tally.accepted = accepted;
-    tally.failed = failed;
-    tally.cut = cut;
-    std::copy(lo, lo + kEdrOutputCount, tally.lo.begin());
-    std::copy(hi, hi + kEdrOutputCount, tally.hi.begin());
-    return tally;
+    return chunkTally(accepted, failed, cut, lo, hi);
 }
 
 // Samples [begin, end) of chunk `chunk` by the loop the kernel chose.
