@@ -804,13 +804,10 @@ void MainWindow::changeEvent(QEvent* e)
 void MainWindow::retranslate()
 {
     if (m_doc->isAnalysing()) {
-        // The panels show the analysis' progress: they are made anew once it has finished.
-        connect(
-            m_doc, &CaseDocument::fullAnalysisFinished, this,
-            [this] {
-                QMetaObject::invokeMethod(this, &MainWindow::retranslate, Qt::QueuedConnection);
-            },
-            Qt::SingleShotConnection);
+        // The panels show the analysis' progress: they are made anew once it has ended. Asked
+        // again shortly rather than on fullAnalysisFinished, which a cancelled or superseded
+        // run never sends (a switch then stayed pending, and every later switch was lost).
+        QTimer::singleShot(50, this, &MainWindow::retranslate);
         return;
     }
     m_retranslatePending = false;

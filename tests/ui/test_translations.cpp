@@ -210,6 +210,7 @@ private slots:
     void mainWindowSpeaksTheLanguage_data();
     void mainWindowSpeaksTheLanguage();
     void languageSwitchesLive();
+    void windowRetranslatesLive();
     void englishPlurals();
     void diagnosticPlurals_data();
     void diagnosticPlurals();
@@ -320,6 +321,84 @@ void TestTranslations::languageSwitchesLive()
     // Only the new language's translators are in place: no German is left behind.
     QCOMPARE(QCoreApplication::translate("trajecta::ui::MainWindow", "&Help"),
              QStringLiteral("A&yuda"));
+}
+
+void TestTranslations::windowRetranslatesLive()
+{
+    // en -> de -> es -> en while a case is open with an edit on its undo stack: the menus,
+    // a dock's title and a panel's label follow each switch; the case, the undo stack, the
+    // unit system, the current tab and the layout stay; no window is left behind.
+    installTranslators(QStringLiteral("en"));
+    trajecta::ui::MainWindow w;
+    QVERIFY(w.openFile(kS8, true));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    trajecta::ui::CaseDocument* doc = w.document();
+    doc->setInputValue("mu", doc->inputSI("mu") * 1.1);
+    doc->setUnitSystem(core::UnitSystem::Metric);
+    const double mu = doc->inputSI("mu");
+    const int undoCount = doc->undoStack()->count(), undoIndex = doc->undoStack()->index();
+    auto* fitDock = w.findChild<QDockWidget*>(QStringLiteral("FitDock"));
+    QVERIFY(fitDock);
+    fitDock->raise();
+    QCoreApplication::processEvents();
+    QSize size = w.size();
+    QHash<QString, std::pair<bool, Qt::DockWidgetArea>> docks;
+    for (QDockWidget* d : w.findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly))
+        docks.insert(d->objectName(), {d->isVisible(), w.dockWidgetArea(d)});
+    const int windows = static_cast<int>(QApplication::topLevelWidgets().size());
+    auto labels = [&w] {
+        QStringList texts;
+        for (const QLabel* l : w.parameterPanel()->findChildren<QLabel*>())
+            texts << l->text();
+        return texts;
+    };
+    for (const QString& language :
+         {QStringLiteral("de"), QStringLiteral("es"), QStringLiteral("en")}) {
+        installTranslators(language);
+        const QString file = QCoreApplication::translate("trajecta::ui::MainWindow", "&File");
+        const QString impact =
+            QCoreApplication::translate("trajecta::ui::ParameterPanel", "Impact &type:");
+        const QString parameters =
+            QCoreApplication::translate("trajecta::ui::MainWindow", "Parameters");
+        QCOMPARE(file != QLatin1String("&File"), language != QLatin1String("en"));
+        QTRY_COMPARE(w.menuBar()->actions().value(0)->text(), file);
+        QVERIFY2(labels().contains(impact), qPrintable(labels().join(QLatin1Char('|'))));
+        auto* dock = w.findChild<QDockWidget*>(QStringLiteral("ParametersDock"));
+        QVERIFY(dock);
+        QCOMPARE(dock->windowTitle(), parameters);
+        // One menu bar with one set of menus, one tool bar.
+        QCOMPARE(w.findChildren<QMenuBar*>().size(), 1);
+        QCOMPARE(w.menuBar()->actions().size(), 4);
+        QCOMPARE(w.findChildren<QToolBar*>(Qt::FindDirectChildrenOnly).size(), 1);
+        // The state is the document's and stays.
+        QCOMPARE(w.document(), doc);
+        QCOMPARE(doc->inputSI("mu"), mu);
+        QCOMPARE(doc->undoStack()->count(), undoCount);
+        QCOMPARE(doc->undoStack()->index(), undoIndex);
+        QCOMPARE(doc->unitSystem(), core::UnitSystem::Metric);
+        // The size stays, unless the language's longer words need more (its minimum).
+        QCOMPARE(w.size(), size.expandedTo(w.layout()->minimumSize()));
+        size = w.size(); // no further growth at the next switch
+        for (const QDockWidget* d : w.findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly)) {
+            QCOMPARE(d->isVisible(), docks.value(d->objectName()).first);
+            QCOMPARE(w.dockWidgetArea(const_cast<QDockWidget*>(d)),
+                     docks.value(d->objectName()).second);
+        }
+        QVERIFY(!fitDock->visibleRegion().isEmpty());
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+        // No widget left behind (menus are top-level widgets too; none may be added).
+        const int now = static_cast<int>(QApplication::topLevelWidgets().size());
+        QVERIFY2(now <= windows, qPrintable(QStringLiteral("%1 > %2").arg(now).arg(windows)));
+    }
+    // Undo still works through the new Edit menu's action.
+    QAction* undo = nullptr;
+    for (QAction* a : w.menuBar()->actions().value(1)->menu()->actions())
+        if (a->shortcut() == QKeySequence(QKeySequence::Undo))
+            undo = a;
+    QVERIFY(undo);
+    undo->trigger();
+    QCOMPARE(doc->undoStack()->index(), undoIndex - 1);
 }
 
 void TestTranslations::englishPlurals()
