@@ -6,6 +6,7 @@
 #include "render/displayunits.h"
 
 #include <QAreaSeries>
+#include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QLegend>
 #include <QLegendMarker>
@@ -19,7 +20,7 @@
 namespace trajecta::render {
 
 ChartFigure::ChartFigure(core::UnitSystem units, const FigureStyle& style, const QString& title)
-    : Figure(units, style), m_chart(new QChart)
+    : Figure(units, style), m_chart(new QChart), m_title(title)
 {
     // The scene is rebuilt by the chart itself on every data change; an index would only be
     // maintained for nothing.
@@ -120,9 +121,36 @@ void ChartFigure::applyStyle()
         styleSeries(s);
 }
 
+void ChartFigure::setTitle(const QString& title)
+{
+    m_title = title;
+    fitTitle();
+}
+
+void ChartFigure::fitTitle()
+{
+    const QFontMetricsF fm(m_chart->titleFont());
+    const double room = size().width() - 2.0 * pt(6);
+    QString text = m_title.toHtmlEscaped();
+    if (fm.horizontalAdvance(m_title) > room) {
+        // Break at the space nearest the middle, so that both lines are about as wide.
+        const qsizetype middle = m_title.size() / 2;
+        qsizetype best = -1;
+        for (qsizetype i = m_title.indexOf(' '); i >= 0; i = m_title.indexOf(' ', i + 1))
+            if (best < 0 || std::abs(i - middle) < std::abs(best - middle))
+                best = i;
+        if (best > 0)
+            text = m_title.left(best).toHtmlEscaped() + QStringLiteral("<br>") +
+                   m_title.mid(best + 1).toHtmlEscaped();
+    }
+    if (m_chart->title() != text)
+        m_chart->setTitle(text);
+}
+
 void ChartFigure::relayout()
 {
     applyStyle();
+    fitTitle();
     const QRectF r(QPointF(0, 0), size());
     m_scene.setSceneRect(r);
     m_chart->setGeometry(r);

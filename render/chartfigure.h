@@ -31,6 +31,8 @@ public:
 
     /// The chart (tests; the figure owns it).
     QChart* chart() const { return m_chart; }
+    /// The figure's title (set through here, not on the chart: it is fitted to the width).
+    void setTitle(const QString& title);
     /// The plot area in figure coordinates.
     QRectF plotArea() const;
     /// The legend's box in figure coordinates (empty when no entry is shown).
@@ -78,11 +80,15 @@ private:
     void styleSeries(const Styled& s);
     void placeLegend();
     QSizeF legendSize() const;
+    /// The title on one line, or on two when one is wider than the figure (a German title
+    /// is; Qt Charts would cut it with an ellipsis).
+    void fitTitle();
 
     QGraphicsScene m_scene;
     QChart* m_chart;
     std::vector<Styled> m_series;
     QString m_message;
+    QString m_title;
 };
 
 } // namespace trajecta::render

@@ -206,8 +206,7 @@ void HistogramFigure::setData(const HistogramFigureData& data, core::UnitSystem 
     const core::SpeedStyle ss = data.speedStyle;
     auto x = [&](double si) { return toDisplay(si, d, units, ss); };
     const QString unit = unitLabel(d, units, ss);
-    chart()->setTitle(
-        tr("%1: %n samples", nullptr, static_cast<int>(data.samples)).arg(data.quantity));
+    setTitle(tr("%1: %n samples", nullptr, static_cast<int>(data.samples)).arg(data.quantity));
     setAxisTitle(m_x, unit.isEmpty() ? data.quantity
                                      : QStringLiteral("%1 (%2)").arg(data.quantity, unit));
     setAxisTitle(m_y, tr("samples per bin"));
