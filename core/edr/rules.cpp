@@ -3,6 +3,8 @@
 
 #include "edr/rules.h"
 
+#include "diagnostics/diagnostic.h"
+
 #include <numbers>
 #include <stdexcept>
 
@@ -31,54 +33,54 @@ std::array<EdrInputRule, kEdrInputCount> makeRules()
     const SampleLimits corridorSpeed{0.0, 100.0, true, false};
     // clang-format off
     return {{
-        {EdrInput::Mass, "weight", "the vehicle's weight", D::Mass, mass, true, std::nullopt, 0.0,
+        {EdrInput::Mass, "weight", TRAJECTA_TRANSLATE_NOOP("Quantity", "the vehicle's weight"), D::Mass, mass, true, std::nullopt, 0.0,
          "must lie between 10 kg and 100 t (22 lb to 220,000 lb) over its whole uncertainty; expected a weight such as \"2832 lb\""},
-        {EdrInput::Length, "length", "the overall length", D::Length, length, true, std::nullopt, 0.0,
+        {EdrInput::Length, "length", TRAJECTA_TRANSLATE_NOOP("Quantity", "the overall length"), D::Length, length, true, std::nullopt, 0.0,
          "must lie between 0.3 m and 30 m (1 ft to 98 ft) over its whole uncertainty; expected the overall length such as \"190 in\""},
-        {EdrInput::Wheelbase, "wheelbase", "the wheelbase", D::Length, length, true, std::nullopt, 0.0,
+        {EdrInput::Wheelbase, "wheelbase", TRAJECTA_TRANSLATE_NOOP("Quantity", "the wheelbase"), D::Length, length, true, std::nullopt, 0.0,
          "must lie between 0.3 m and 30 m (1 ft to 98 ft) over its whole uncertainty; expected the wheelbase such as \"107 in\""},
-        {EdrInput::Width, "width", "the overall width", D::Length, width, true, std::nullopt, 0.0,
+        {EdrInput::Width, "width", TRAJECTA_TRANSLATE_NOOP("Quantity", "the overall width"), D::Length, width, true, std::nullopt, 0.0,
          "must lie between 0.3 m and 5 m (1 ft to 16 ft) over its whole uncertainty; expected the overall width such as \"69.4 in\""},
-        {EdrInput::YawInertia, "yaw_inertia", "the yaw moment of inertia", D::MomentOfInertia, inertia,
+        {EdrInput::YawInertia, "yaw_inertia", TRAJECTA_TRANSLATE_NOOP("Quantity", "the yaw moment of inertia"), D::MomentOfInertia, inertia,
          true, std::nullopt, 0.0,
          "must lie between 1 and 2e7 kg m^2 over its whole uncertainty; expected a moment of inertia such as \"2500 kg m^2\""},
-        {EdrInput::AxleWeight, "axle_weights", "an axle weight", D::Mass, axle, false, std::nullopt,
+        {EdrInput::AxleWeight, "axle_weights", TRAJECTA_TRANSLATE_NOOP("Quantity", "an axle weight"), D::Mass, axle, false, std::nullopt,
          0.0, "axle weights must lie between 0 and 100 t (220,000 lb) with a positive sum"},
-        {EdrInput::FrontToCg, "front_to_cg", "the front bumper to CG distance", D::Length, positive, false,
+        {EdrInput::FrontToCg, "front_to_cg", TRAJECTA_TRANSLATE_NOOP("Quantity", "the front bumper to CG distance"), D::Length, positive, false,
          std::nullopt, 0.0, "expected a distance between 0 and the length"},
-        {EdrInput::Heading, "heading", "vehicle 2's heading relative to vehicle 1", D::Angle, turn, false,
+        {EdrInput::Heading, "heading", TRAJECTA_TRANSLATE_NOOP("Quantity", "vehicle 2's heading relative to vehicle 1"), D::Angle, turn, false,
          std::nullopt, 0.0, "expected an angle between -360 deg and 360 deg such as \"-90 deg\""},
-        {EdrInput::ImpulseCentroid, "impulse_centroid", "the impulse centroid", D::Length, offset, false,
+        {EdrInput::ImpulseCentroid, "impulse_centroid", TRAJECTA_TRANSLATE_NOOP("Quantity", "the impulse centroid"), D::Length, offset, false,
          std::nullopt, 0.0, "expected a distance from the CG between -50 m and 50 m (164 ft) such as \"-8.2 ft\""},
-        {EdrInput::Restitution, "restitution", "the restitution", D::None, SampleLimits::closed(0.0, 1.0),
+        {EdrInput::Restitution, "restitution", TRAJECTA_TRANSLATE_NOOP("Quantity", "the restitution"), D::None, SampleLimits::closed(0.0, 1.0),
          false, 0.0, 0.0, "expected a restitution between 0 and 1"},
-        {EdrInput::Position, "position", "the recorder position", D::Length, offset, false, std::nullopt,
+        {EdrInput::Position, "position", TRAJECTA_TRANSLATE_NOOP("Quantity", "the recorder position"), D::Length, offset, false, std::nullopt,
          0.0, "expected a distance from the CG between -50 m and 50 m (164 ft) such as \"-7.80 ft\""},
-        {EdrInput::MountingYaw, "yaw", "the recorder's mounting yaw", D::Angle, turn, false, 0.0, 0.0,
+        {EdrInput::MountingYaw, "yaw", TRAJECTA_TRANSLATE_NOOP("Quantity", "the recorder's mounting yaw"), D::Angle, turn, false, 0.0, 0.0,
          "expected an angle between -360 deg and 360 deg such as \"-90 deg\""},
-        {EdrInput::DeltaV, "dv", "the recorded delta-V", D::Speed, dv, false, std::nullopt, 0.0,
+        {EdrInput::DeltaV, "dv", TRAJECTA_TRANSLATE_NOOP("Quantity", "the recorded delta-V"), D::Speed, dv, false, std::nullopt, 0.0,
          "expected a delta-V between -100 m/s and 100 m/s (224 mph, 360 kph) such as \"-24.19 mph\""},
         // The recorder-accuracy corridor of GM module tests 2002-2009 (docs/edr-offaxis.md).
-        {EdrInput::CorridorThreshold, "threshold", "the corridor threshold", D::Speed, corridorSpeed, false,
+        {EdrInput::CorridorThreshold, "threshold", TRAJECTA_TRANSLATE_NOOP("Quantity", "the corridor threshold"), D::Speed, corridorSpeed, false,
          toSI(4.4, "kph"), 0.0, "expected a positive speed up to 100 m/s (224 mph) such as \"4.4 kph\""},
-        {EdrInput::CorridorOffset, "offset", "the corridor offset", D::Speed, SampleLimits::closed(0.0, 100.0), false,
+        {EdrInput::CorridorOffset, "offset", TRAJECTA_TRANSLATE_NOOP("Quantity", "the corridor offset"), D::Speed, SampleLimits::closed(0.0, 100.0), false,
          toSI(2.9, "kph"), 0.0, "expected a speed from 0 to 100 m/s (224 mph) such as \"2.9 kph\""},
-        {EdrInput::CorridorLowerFactor, "lower_factor", "the corridor's lower factor", D::None,
+        {EdrInput::CorridorLowerFactor, "lower_factor", TRAJECTA_TRANSLATE_NOOP("Quantity", "the corridor's lower factor"), D::None,
          SampleLimits::closed(0.0, 1.0), false, 0.90, 0.0, "expected a number between 0 and 1"},
-        {EdrInput::CorridorUpperFactor, "upper_factor", "the corridor's upper factor", D::None,
+        {EdrInput::CorridorUpperFactor, "upper_factor", TRAJECTA_TRANSLATE_NOOP("Quantity", "the corridor's upper factor"), D::None,
          SampleLimits::closed(1.0, 10.0), false, 1.17, 0.0, "expected a number between 1 and 10"},
-        {EdrInput::MacInnisFactor, "", "the MacInnis yaw-inertia factor", D::None, positive, false, 1.0,
+        {EdrInput::MacInnisFactor, "", TRAJECTA_TRANSLATE_NOOP("Quantity", "the MacInnis yaw-inertia factor"), D::None, positive, false, 1.0,
          kMacInnisScatter, ""},
-        {EdrInput::Samples, "samples", "the Monte Carlo samples", D::None,
+        {EdrInput::Samples, "samples", TRAJECTA_TRANSLATE_NOOP("Quantity", "the Monte Carlo samples"), D::None,
          SampleLimits::closed(1.0, double(kEdrMaxSamples)), false, 10000.0, 0.0,
          "expected a whole number of samples between 1 and 10000000"},
-        {EdrInput::Seed, "seed", "the Monte Carlo seed", D::None,
+        {EdrInput::Seed, "seed", TRAJECTA_TRANSLATE_NOOP("Quantity", "the Monte Carlo seed"), D::None,
          SampleLimits::closed(0.0, 9007199254740992.0), false, 1.0, 0.0,
          "expected a whole number between 0 and 2^53"},
-        {EdrInput::Bins, "bins", "the histogram bins", D::None, SampleLimits::closed(1.0, 10000.0), false,
+        {EdrInput::Bins, "bins", TRAJECTA_TRANSLATE_NOOP("Quantity", "the histogram bins"), D::None, SampleLimits::closed(1.0, 10000.0), false,
          40.0, 0.0, "expected a whole number between 1 and 10000"},
         // A crash pulse lasts some 100 to 300 ms; a recorder's window is a few seconds at most.
-        {EdrInput::PulseTime, "time", "a pulse time", D::Time, SampleLimits::closed(-10.0, 10.0), false,
+        {EdrInput::PulseTime, "time", TRAJECTA_TRANSLATE_NOOP("Quantity", "a pulse time"), D::Time, SampleLimits::closed(-10.0, 10.0), false,
          std::nullopt, 0.0, "expected a time between -10 s and 10 s from the event such as \"100 ms\""},
     }};
     // clang-format on
