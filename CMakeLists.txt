@@ -31,6 +31,14 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_link_options(-Wl,-z,relro -Wl,-z,now -Wl,--as-needed)
 endif()
 
+# The project's public addresses and its reverse-DNS application id, defined once here for
+# the About dialog (ui/), the desktop file name and icon (app/gui) and the packages, manual
+# pages, copyright file and AppStream metadata (packaging/).
+set(TRAJECTA_HOMEPAGE "https://trajecta.org/")
+set(TRAJECTA_MAINTAINER_EMAIL "maintainers@trajecta.org")
+set(TRAJECTA_MAINTAINER "The Trajecta developers <${TRAJECTA_MAINTAINER_EMAIL}>")
+set(TRAJECTA_APP_ID "org.trajecta.Trajecta")
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 # Debian ships two NLopt configs; the C++ one (nlopt_cxx) is the one with StoGO.

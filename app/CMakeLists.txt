@@ -45,10 +45,12 @@ if(TRAJECTA_BUILD_GUI)
 
   add_executable(trajecta gui/main.cpp)
   target_link_libraries(trajecta PRIVATE Trajecta::Ui)
-  # The window icon, the same SVG as the desktop icon (packaging/CMakeLists.txt).
+  # The desktop entry's name and the window icon, the same SVG as the desktop icon
+  # (packaging/CMakeLists.txt).
+  target_compile_definitions(trajecta PRIVATE TRAJECTA_APP_ID="${TRAJECTA_APP_ID}")
   qt_add_resources(trajecta "icons"
     PREFIX "/icons"
     BASE "${PROJECT_SOURCE_DIR}/resources/icons"
-    FILES "${PROJECT_SOURCE_DIR}/resources/icons/org.trajecta.Trajecta.svg")
+    FILES "${PROJECT_SOURCE_DIR}/resources/icons/${TRAJECTA_APP_ID}.svg")
   trajecta_install_program(trajecta gui)
 endif()

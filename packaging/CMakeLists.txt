@@ -10,14 +10,8 @@
 
 include(GNUInstallDirs)
 
-# The project's public addresses, used by the package, the manual pages, the copyright file
-# and the AppStream metadata.
-set(TRAJECTA_HOMEPAGE "https://trajecta.org/")
-set(TRAJECTA_MAINTAINER_EMAIL "maintainers@trajecta.org")
-set(TRAJECTA_MAINTAINER "The Trajecta developers <${TRAJECTA_MAINTAINER_EMAIL}>")
-# The reverse-DNS application id: desktop entry, icon, MIME package and AppStream file names,
-# and QGuiApplication::desktopFileName (app/gui/main.cpp).
-set(TRAJECTA_APP_ID "org.trajecta.Trajecta")
+# TRAJECTA_HOMEPAGE, TRAJECTA_MAINTAINER and TRAJECTA_APP_ID come from the top-level
+# CMakeLists.txt.
 
 set(gen "${CMAKE_CURRENT_BINARY_DIR}")
 

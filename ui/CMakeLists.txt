@@ -88,7 +88,7 @@ target_link_libraries(trajecta_ui_about
   PUBLIC Qt6::Widgets
   PRIVATE trajecta_casefile Eigen3::Eigen NLopt::nlopt_cxx nlohmann_json::nlohmann_json)
 # The same address as the package's (packaging/CMakeLists.txt).
-target_compile_definitions(trajecta_ui_about PRIVATE TRAJECTA_HOMEPAGE="https://trajecta.org/")
+target_compile_definitions(trajecta_ui_about PRIVATE TRAJECTA_HOMEPAGE="${TRAJECTA_HOMEPAGE}")
 qt_add_resources(trajecta_ui_about "licence"
   PREFIX "/about"
   BASE "${PROJECT_SOURCE_DIR}"

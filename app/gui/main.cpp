@@ -65,8 +65,8 @@ int main(int argc, char* argv[])
     QApplication::setApplicationVersion(QStringLiteral(TRAJECTA_VERSION));
     // The installed desktop entry and icon (packaging/), so that docks, task bars and
     // Wayland compositors show Trajecta's name and icon for this window.
-    QGuiApplication::setDesktopFileName(QStringLiteral("org.trajecta.Trajecta"));
-    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/org.trajecta.Trajecta.svg")));
+    QGuiApplication::setDesktopFileName(QStringLiteral(TRAJECTA_APP_ID));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/" TRAJECTA_APP_ID ".svg")));
 
     // Trajecta's and Qt's translations: the language of the settings, or the system's.
     trajecta::ui::installTranslatorsFromSettings();

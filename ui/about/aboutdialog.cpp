@@ -21,9 +21,7 @@
 #include <QVBoxLayout>
 #include <QtGlobal>
 
-#ifndef TRAJECTA_HOMEPAGE
-#define TRAJECTA_HOMEPAGE "https://trajecta.org/"
-#endif
+// TRAJECTA_HOMEPAGE is defined once, in the top-level CMakeLists.txt.
 
 namespace trajecta::ui {
 
