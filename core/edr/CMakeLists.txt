@@ -16,6 +16,7 @@ trajecta_core_library(trajecta_edr
   correction.h correction.cpp
   montecarlo.h montecarlo.cpp
   montecarlobatch.h montecarlobatch.cpp
+  montecarlosummary.h montecarlosummary.cpp
   map.h map.cpp
   case.h case.cpp
   analysis.h analysis.cpp

@@ -4,6 +4,7 @@
 #include "edr/montecarlo.h"
 
 #include "edr/montecarlobatch.h"
+#include "edr/montecarlosummary.h"
 #include "edr/vehicle.h"
 #include "stats/percentile.h"
 #include "stats/random.h"
@@ -20,9 +21,6 @@
 #include <string>
 #include <thread>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -187,10 +185,12 @@ struct Kernel {
     Vec2 bestU;        // direction of the best own CG delta-V
     double pdofOrigin; // the best PDOF, the origin of the sampled ones
 
-    // The blocked loop (montecarlobatch.h): used when every draw takes a fixed count of
-    // uniforms; `isa` its version.
+    // The blocked loop (montecarlobatch.h), `isa` its version. When every draw takes a
+    // fixed count of uniforms (fixedDraws), a block's inputs are drawn as columns from its
+    // uniforms at once (drawBlock); else sample by sample into the columns (drawSamples).
     bool blocked = false;
-    std::size_t perSample = 0; // uniforms a sample takes
+    bool fixedDraws = false;
+    std::size_t perSample = 0; // uniforms a sample takes, with fixedDraws
     EdrBlockIsa isa = EdrBlockIsa::Baseline;
     EdrBlockConstants block;
 
@@ -237,7 +237,8 @@ struct Kernel {
         bool fixed = true;
         for (const Sampler* p : drawOrder())
             fixed = fixed && (!p || p->fixedDraw());
-        blocked = loop != Loop::Reference && fixed;
+        blocked = loop != Loop::Reference;
+        fixedDraws = fixed;
         perSample = 0;
         for (const Sampler* p : drawOrder())
             perSample += !p || !p->constant() ? 1 : 0;
@@ -346,6 +347,37 @@ struct Kernel {
         column(theta, in.thetaD, thetaBest);
         column(eps, in.eps);
     }
+    // A block's inputs drawn sample by sample, in draw()'s order with its expressions, so
+    // from the same random numbers: for normal or truncated inputs, whose draws take a
+    // varying count of them. rejected[i]: a value of sample i had no draw inside its limits.
+    void drawSamples(RandomStream& rng, std::size_t n, EdrBlockInputs& in, bool* rejected) const
+    {
+        for (std::size_t i = 0; i < n; ++i) {
+            bool r = false;
+            double l = readL(rng, r), t = readT(rng, r);
+            if (sampleCorridor) {
+                const double l0 = corridor.lower(l), l1 = corridor.upper(l);
+                const double t0 = corridor.lower(t), t1 = corridor.upper(t);
+                l = l0 + (l1 - l0) * rng.uniform();
+                t = t0 + (t1 - t0) * rng.uniform();
+            }
+            in.l[i] = l;
+            in.t[i] = t;
+            in.yawD[i] = yaw.constant() ? 0.0 : yaw(rng, r) - yawBest;
+            in.rAx[i] = posX(rng, r);
+            in.rAy[i] = posY(rng, r);
+            Vec2 rv;
+            ownV(rng, in.m[i], in.k2[i], rv, r);
+            in.rx[i] = rv.x;
+            in.ry[i] = rv.y;
+            otherV(rng, in.mO[i], in.k2O[i], rv, r);
+            in.rxO[i] = rv.x;
+            in.ryO[i] = rv.y;
+            in.thetaD[i] = theta.constant() ? 0.0 : theta(rng, r) - thetaBest;
+            in.eps[i] = eps(rng, r);
+            rejected[i] = r;
+        }
+    }
     // Sample i of a block by the reference's own chain (sinCosNear, sampleChain, and
     // outputs with atan2Near): for the samples the block loop leaves to it. 0 accepted
     // (v filled), 1 failed, 2 cut.
@@ -449,6 +481,15 @@ ChunkTally runChunkReference(const Kernel& kernel, std::uint64_t seed, std::uint
     return chunkTally(accepted, failed, cut, lo, hi);
 }
 
+// True when every sample of a whole block was accepted.
+bool allAccepted(const double* status)
+{
+    double any = 0.0;
+    for (std::size_t i = 0; i < kEdrBlock; ++i)
+        any += status[i]; // accepted is 0, every other status positive
+    return any == 0.0;
+}
+
 // The same samples in blocks of kEdrBlock: the block's uniforms in one go, its inputs
 // one array each (drawBlock), the chain over the block (edrChainBlock, vectorised), then
 // the accepted samples to the sink in sample order, the reference redoing the few the
@@ -463,15 +504,44 @@ ChunkTally runChunkBlocked(const Kernel& kernel, std::uint64_t seed, std::uint64
     auto in = std::make_unique<EdrBlockInputs>();
     auto out = std::make_unique<EdrBlockOutputs>();
     std::vector<double> u(kEdrBlock * k.perSample + 1); // + 1: never empty
+    bool rejected[kEdrBlock] = {};
     double lo[kEdrOutputCount], hi[kEdrOutputCount];
     std::fill(lo, lo + kEdrOutputCount, kHuge);
     std::fill(hi, hi + kEdrOutputCount, -kHuge);
     std::size_t failed = 0, cut = 0, accepted = 0;
     for (std::size_t b = begin; b < end; b += kEdrBlock) {
         const std::size_t n = std::min(kEdrBlock, end - b);
-        rng.fill(u.data(), n * k.perSample);
-        k.drawBlock(u.data(), n, *in);
+        if (k.fixedDraws) {
+            rng.fill(u.data(), n * k.perSample);
+            k.drawBlock(u.data(), n, *in);
+        } else
+            k.drawSamples(rng, n, *in, rejected);
         edrChainBlock(k.isa, k.block, *in, n, *out);
+        if (!k.fixedDraws)
+            for (std::size_t i = 0; i < n; ++i)
+                if (rejected[i])
+                    out->status[i] = kEdrFailed;
+        // A whole block accepted (most are) goes on as columns: its extremes vectorised
+        // (sample by sample again when one is zero, whose sign the order decides) and the
+        // sink taking the block at once when it can.
+        if constexpr (requires { sink.block(out->v, n); }) {
+            if (n == kEdrBlock && allAccepted(out->status)) {
+                double l[kEdrOutputCount], h[kEdrOutputCount];
+                std::copy(lo, lo + kEdrOutputCount, l);
+                std::copy(hi, hi + kEdrOutputCount, h);
+                edrBlockExtremes(k.isa, out->v, l, h);
+                bool zero = false;
+                for (int j = 0; j < kEdrOutputCount; ++j)
+                    zero = zero || l[j] == 0.0 || h[j] == 0.0;
+                if (!zero) {
+                    std::copy(l, l + kEdrOutputCount, lo);
+                    std::copy(h, h + kEdrOutputCount, hi);
+                    sink.block(out->v, n);
+                    accepted += n;
+                    continue;
+                }
+            }
+        }
         for (std::size_t i = 0; i < n; ++i) {
             double v[kEdrOutputCount];
             int status = static_cast<int>(out->status[i]);
@@ -516,6 +586,13 @@ struct ColumnSink {
             out[j][w] = v[j];
         ++w;
     }
+    // A whole block of accepted samples, its outputs as columns.
+    void block(const double (&v)[kEdrOutputCount][kEdrBlock], std::size_t n)
+    {
+        for (int j = 0; j < kEdrOutputCount; ++j)
+            std::copy(v[j], v[j] + n, out[j] + w);
+        w += n;
+    }
 };
 
 // `bins` equal bins of [lo, lo + span]: the bin of a value. Signed conversion: one
@@ -534,9 +611,7 @@ struct Binning {
     }
     [[gnu::always_inline]] std::size_t operator()(double v) const
     {
-        const double f = (v - lo) * scale;
-        const double clamped = f > 0.0 ? (f < last ? f : last) : 0.0;
-        return static_cast<std::size_t>(static_cast<std::int64_t>(clamped));
+        return edrBinOf(v, lo, scale, last);
     }
     /// Bin b's own interval (the edges of a bin refined further).
     Binning inner(std::size_t b, std::size_t bins) const
@@ -566,20 +641,15 @@ void coarseHistogram(const std::vector<std::uint32_t>& fine, std::size_t sub, in
         d.histogram.counts[b / sub] += fine[b];
 }
 
-// The reported histogram of a kept column and its fine one; `idx` gets each sample's sub-bin.
-void histograms(const double* x, std::size_t n, EdrDistribution& d, int bins,
+// The reported histogram of a kept column and its fine one; `idx` gets each sample's sub-bin
+// (edrFineBins: vectorised, the bins of Binning bit for bit).
+void histograms(EdrBlockIsa isa, const double* x, std::size_t n, EdrDistribution& d, int bins,
                 std::vector<std::uint32_t>& fine, std::uint16_t* idx)
 {
     std::size_t sub = 1;
     const Binning binOf = fineBinning(d, bins, sub);
     fine.assign(static_cast<std::size_t>(binOf.last) + 1, 0);
-    // Raw pointers: the stores of the loop then cannot be taken for changes to the vectors.
-    std::uint32_t* const counts = fine.data();
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t b = binOf(x[i]);
-        idx[i] = static_cast<std::uint16_t>(b);
-        ++counts[b];
-    }
+    edrFineBins(isa, x, n, binOf.lo, binOf.scale, binOf.last, idx, fine.data());
     coarseHistogram(fine, sub, bins, d);
 }
 
@@ -608,37 +678,17 @@ RankBins locateRanks(const std::vector<std::uint32_t>& fine,
     return rb;
 }
 
-// One pass gathers the samples of the (at most three) sub-bins into `bucket`.
-void gatherRankBins(const double* x, std::size_t n, const std::uint16_t* idx, const RankBins& rb,
-                    std::vector<double>& bucket)
+// One pass gathers the samples of the (at most three) sub-bins into `bucket`, in sample
+// order (edrGatherBins: 16 sub-bins compared at a time).
+void gatherRankBins(EdrBlockIsa isa, const double* x, std::size_t n, const std::uint16_t* idx,
+                    const RankBins& rb, std::vector<double>& bucket)
 {
     bucket.resize(rb.total);
-    std::array<std::size_t, 3> fill = rb.offset;
-    const auto take = [&](std::size_t i) {
-        const std::size_t b = idx[i];
-        if (b == rb.bin[0])
-            bucket[fill[0]++] = x[i];
-        else if (b == rb.bin[1])
-            bucket[fill[1]++] = x[i];
-        else if (b == rb.bin[2])
-            bucket[fill[2]++] = x[i];
-    };
-    std::size_t i = 0;
-#if defined(__SSE2__)
-    const __m128i b0 = _mm_set1_epi16(static_cast<short>(rb.bin[0]));
-    const __m128i b1 = _mm_set1_epi16(static_cast<short>(rb.bin[1]));
-    const __m128i b2 = _mm_set1_epi16(static_cast<short>(rb.bin[2]));
-    for (; i + 8 <= n; i += 8) {
-        const __m128i w = _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx + i));
-        const __m128i hit = _mm_or_si128(
-            _mm_or_si128(_mm_cmpeq_epi16(w, b0), _mm_cmpeq_epi16(w, b1)), _mm_cmpeq_epi16(w, b2));
-        if (_mm_movemask_epi8(hit) != 0)
-            for (std::size_t k = i; k < i + 8; ++k)
-                take(k);
-    }
-#endif
-    for (; i < n; ++i)
-        take(i);
+    std::size_t fill[3] = {rb.offset[0], rb.offset[1], rb.offset[2]};
+    const std::uint16_t bins[3] = {static_cast<std::uint16_t>(rb.bin[0]),
+                                   static_cast<std::uint16_t>(rb.bin[1]),
+                                   static_cast<std::uint16_t>(rb.bin[2])};
+    edrGatherBins(isa, x, n, idx, bins, fill, bucket.data());
 }
 
 // Buffers of the summary, kept by each summarising thread. The sub-bin index is allocated
@@ -660,16 +710,17 @@ std::array<std::size_t, 3> percentileRanks(std::size_t n)
 // sub-bins per reported bin) finds the sub-bin that holds each rank, and nth_element runs
 // only on the few samples of that sub-bin. `d` holds the best estimate and the column's
 // extremes, gathered while sampling.
-void summarise(const double* x, std::size_t n, int bins, SummaryBuffers& buf, EdrDistribution& d)
+void summarise(EdrBlockIsa isa, const double* x, std::size_t n, int bins, SummaryBuffers& buf,
+               EdrDistribution& d)
 {
     if (buf.binIndexSize < n) {
         buf.binIndex.reset(new std::uint16_t[n]);
         buf.binIndexSize = n;
     }
-    histograms(x, n, d, bins, buf.fine, buf.binIndex.get());
+    histograms(isa, x, n, d, bins, buf.fine, buf.binIndex.get());
     const std::array<std::size_t, 3> ranks = percentileRanks(n);
     const RankBins rb = locateRanks(buf.fine, ranks);
-    gatherRankBins(x, n, buf.binIndex.get(), rb, buf.bucket);
+    gatherRankBins(isa, x, n, buf.binIndex.get(), rb, buf.bucket);
     std::array<double*, 3> targets = {&d.p05, &d.p50, &d.p95};
     for (int q = 0; q < 3; ++q) {
         double* first = buf.bucket.data() + rb.offset[q];
@@ -776,7 +827,8 @@ void startDistributions(EdrMonteCarloResult& result, int own,
 
 // Summarises every kept output column, one column per thread: the percentile searches
 // dominate.
-void summariseAll(EdrMonteCarloResult& result, int bins, unsigned threads, double* const* out)
+void summariseAll(EdrMonteCarloResult& result, EdrBlockIsa isa, int bins, unsigned threads,
+                  double* const* out)
 {
     if (result.accepted == 0)
         return;
@@ -784,7 +836,7 @@ void summariseAll(EdrMonteCarloResult& result, int bins, unsigned threads, doubl
     const auto summariser = [&]() {
         SummaryBuffers buf;
         for (int j; (j = nextOutput.fetch_add(1)) < kEdrOutputCount;)
-            summarise(out[j], result.accepted, bins, buf, result.outputs[j]);
+            summarise(isa, out[j], result.accepted, bins, buf, result.outputs[j]);
     };
     std::vector<std::jthread> pool;
     for (unsigned t = 1; t < std::min<unsigned>(threads, kEdrOutputCount); ++t)
@@ -1149,7 +1201,7 @@ EdrMonteCarloResult EdrMonteCarlo::run(const EdrMonteCarloInput& in,
     const auto range = addTallies(result, tallies);
     compact(tallies, out);
     startDistributions(result, kernel.own, range);
-    summariseAll(result, settings.bins, threads, out);
+    summariseAll(result, kernel.isa, settings.bins, threads, out);
     m_kept = result.cancelled ? 0 : result.accepted;
     return result;
 }

@@ -4,5 +4,5 @@
 #Statistics shared by every Monte Carlo : the one random - number generator with its
 #stream - per - chunk seeding, the distributions of case -file uncertainties truncated to
 #physical limits, and the one percentile rule.
-trajecta_core_library(trajecta_stats random.h sampling.h sampling.cpp percentile.h percentile.cpp)
+trajecta_core_library(trajecta_stats random.h random.cpp sampling.h sampling.cpp percentile.h percentile.cpp)
     target_link_libraries(trajecta_stats PUBLIC trajecta_units)

@@ -15,7 +15,9 @@
 // l of stream (seed, k) starts from the state of four successive splitmix64 outputs of
 //     x0 = seed XOR ((4 k + l) * 0xd1342543de82ef95 + 0x2545f4914f6cdd1d)    (mod 2^64).
 // The uniforms of a stream are lane 0, 1, 2, 3, 0, 1, ... in turn (four independent
-// chains let the processor compute them side by side; the order is fixed).
+// chains let the processor compute them side by side; the order is fixed). Where the
+// processor has AVX2 (chosen at run time), the four lanes are stepped in one register: the
+// same integer operations, and the same conversion to double (exact), so the same bits.
 //
 // Uniform: the top 53 bits of a xoshiro256+ output divided by 2^53, on [0, 1).
 // Normal: the Marsaglia polar method (Marsaglia and Bray 1964) on pairs of uniforms, each
@@ -60,6 +62,13 @@ struct Xoshiro256Plus {
         return static_cast<double>(nextBits() >> 11) * 0x1.0p-53;
     }
 };
+
+/// The uniforms of four interleaved generators, lane 0, 1, 2, 3, 0, ... (n a multiple of
+/// 4): out[4 i + l] = g[l].next(). With `avx2` (only where xoshiroAvx2Available()) the four
+/// lanes step in one AVX2 register; the numbers are the same bits either way.
+void xoshiroFillLanes(Xoshiro256Plus (&g)[4], double* out, std::size_t n, bool avx2);
+/// True when this processor runs xoshiroFillLanes' AVX2 version.
+bool xoshiroAvx2Available();
 
 /// The random numbers of one chunk of a Monte Carlo (see the seeding rule above).
 class RandomStream {
@@ -125,19 +134,9 @@ public:
 private:
     static constexpr std::size_t kBuffer = 256;
 
-    [[gnu::noinline]] void refill()
+    void refill()
     {
-        Xoshiro256Plus g0 = m_g[0], g1 = m_g[1], g2 = m_g[2], g3 = m_g[3];
-        for (std::size_t i = 0; i < kBuffer; i += kLanes) {
-            m_buf[i] = g0.next();
-            m_buf[i + 1] = g1.next();
-            m_buf[i + 2] = g2.next();
-            m_buf[i + 3] = g3.next();
-        }
-        m_g[0] = g0;
-        m_g[1] = g1;
-        m_g[2] = g2;
-        m_g[3] = g3;
+        xoshiroFillLanes(m_g, m_buf, kBuffer, m_avx2);
         m_pos = 0;
     }
 
@@ -146,6 +145,7 @@ private:
     std::size_t m_pos = kBuffer;
     double m_spare = 0.0;
     bool m_haveSpare = false;
+    bool m_avx2 = xoshiroAvx2Available();
 };
 
 } // namespace trajecta::core

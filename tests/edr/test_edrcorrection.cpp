@@ -914,7 +914,8 @@ void TestEdrCorrection::monteCarloBlocksMatchReference_data()
     QTest::newRow("every input varies, far angles, corridor, cuts, vehicle 2") << 1 << true;
     QTest::newRow("measured inertia, mirrored, vehicle 1") << 2 << true;
     QTest::newRow("zero reading: every sample fails") << 3 << true;
-    QTest::newRow("a normal input: sample by sample") << 4 << false;
+    QTest::newRow("a normal input: drawn sample by sample into the blocks") << 4 << true;
+    QTest::newRow("normals and truncated uniforms, far angles, corridor, cuts") << 5 << true;
 }
 
 void TestEdrCorrection::monteCarloBlocksMatchReference()
@@ -961,6 +962,26 @@ void TestEdrCorrection::monteCarloBlocksMatchReference()
     }
     if (variant == 4)
         in.restitution = EdrSampledValue::normal(0.15, 0.03);
+    if (variant == 5) {
+        // Normal draws take a varying count of random numbers (polar method, a spare kept
+        // between samples); truncated ones are redrawn, and sometimes rejected.
+        in.readingLongitudinal = EdrSampledValue::normal(toSI(24.19, "mph"), toSI(1.5, "mph"));
+        in.readingLateral = EdrSampledValue::normal(toSI(5.09, "mph"), toSI(1.5, "mph"));
+        in.mountingYaw = EdrSampledValue::normal(toSI(-90.0, "deg"), toSI(15.0, "deg"));
+        in.theta2 = EdrSampledValue::normal(toSI(-90.0, "deg"), toSI(25.0, "deg"));
+        in.vehicles[0].mass = EdrSampledValue::normal(in.vehicles[0].mass.best, 60.0);
+        in.vehicles[0].mass.limits = SampleLimits::above(0.0);
+        in.restitution = EdrSampledValue::uniform(0.15, -0.05, 0.35);
+        in.restitution.limits = SampleLimits::closed(0.0, 1.0);
+        // 1/200 of its support inside its limits: about 0.7 % of the samples find no draw
+        // inside them in 1001 tries and fail.
+        const double ry = toSI(1.3, "ft");
+        in.vehicles[1].impulseY = EdrSampledValue::uniform(ry, ry - 1.0, ry + 1.0);
+        in.vehicles[1].impulseY.limits = SampleLimits::closed(ry + 0.99, 50.0);
+        in.sampleCorridor = true;
+        in.cuts.dv1Cg = std::pair{toSI(3.0, "mph"), toSI(60.0, "mph")};
+        in.cuts.dw1 = std::pair{2.0, 50.0};
+    }
     using Loop = EdrMonteCarloSettings::Loop;
     for (std::uint64_t seed : {1, 7, 2018}) {
         EdrMonteCarloSettings s;
@@ -975,6 +996,8 @@ void TestEdrCorrection::monteCarloBlocksMatchReference()
             QVERIFY(want.cut > 0 && want.accepted > 0);
         if (variant == 3)
             QCOMPARE(want.failed, s.samples);
+        if (variant == 5)
+            QVERIFY(want.cut > 0 && want.failed > 0 && want.accepted > 0);
         for (Loop loop : {Loop::Baseline, Loop::Avx2, Loop::Auto}) {
             s.loop = loop;
             EdrMonteCarlo mc;

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 using namespace trajecta::core;
@@ -145,6 +146,28 @@ void TestStats::seedingRule()
         const double want = lanes[i % 4].next();
         QCOMPARE(r.uniform(), want);
         QCOMPARE(filled[i], want);
+    }
+    // Both versions of the lanes' loop (scalar, and AVX2 where the processor has it) give
+    // the same bits as the lanes one by one.
+    for (bool avx2 : {false, true}) {
+        if (avx2 && !xoshiroAvx2Available())
+            continue;
+        Xoshiro256Plus g[4], one[4];
+        for (std::uint64_t l = 0; l < 4; ++l) {
+            std::uint64_t x = seed ^ (l * 0xd1342543de82ef95ULL + 0x2545f4914f6cdd1dULL);
+            for (auto& w : g[l].s)
+                w = splitmix64(x);
+            one[l] = g[l];
+        }
+        std::vector<double> out(4096);
+        for (int round = 0; round < 50; ++round) {
+            xoshiroFillLanes(g, out.data(), out.size(), avx2);
+            for (std::size_t i = 0; i < out.size(); ++i) {
+                const double want = one[i % 4].next();
+                if (std::memcmp(&out[i], &want, sizeof want) != 0)
+                    QFAIL(qPrintable(QString("avx2 %1: number %2 differs").arg(avx2).arg(i)));
+            }
+        }
     }
     // Another chunk, another stream; the same chunk later, the same stream.
     RandomStream a(seed, chunk), b(seed, chunk + 1), again(seed, chunk);

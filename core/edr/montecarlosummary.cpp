@@ -1,0 +1,213 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
+#include "edr/montecarlosummary.h"
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define TRAJECTA_EDR_X86 1
+#endif
+
+namespace trajecta::core {
+
+namespace {
+
+// The bin loop one sample at a time: the vectorised loops' remainder, and the whole loop
+// where there is no SSE2.
+void fineBinsScalar(const double* x, std::size_t begin, std::size_t n, double lo, double scale,
+                    double last, std::uint16_t* idx, std::uint32_t* counts)
+{
+    for (std::size_t i = begin; i < n; ++i) {
+        const std::size_t b = edrBinOf(x[i], lo, scale, last);
+        idx[i] = static_cast<std::uint16_t>(b);
+        ++counts[b];
+    }
+}
+
+void gatherScalar(const double* x, std::size_t i, std::size_t n, const std::uint16_t* idx,
+                  const std::uint16_t bins[3], std::size_t fill[3], double* out)
+{
+    for (; i < n; ++i) {
+        const std::uint16_t b = idx[i];
+        if (b == bins[0])
+            out[fill[0]++] = x[i];
+        else if (b == bins[1])
+            out[fill[1]++] = x[i];
+        else if (b == bins[2])
+            out[fill[2]++] = x[i];
+    }
+}
+
+#if defined(TRAJECTA_EDR_X86)
+// Two samples a step. max(f, 0) then min(., last) is edrBinOf's clamp: maxpd returns its
+// second operand (0) when f is NaN or both are zeros, minpd returns its first when it is
+// below `last`; cvttpd2dq truncates as the int64 conversion does on [0, 65535].
+void fineBinsSse2(const double* x, std::size_t n, double lo, double scale, double last,
+                  std::uint16_t* idx, std::uint32_t* counts)
+{
+    const __m128d vlo = _mm_set1_pd(lo), vscale = _mm_set1_pd(scale), vlast = _mm_set1_pd(last);
+    const __m128d zero = _mm_setzero_pd();
+    std::size_t i = 0;
+    for (; i + 2 <= n; i += 2) {
+        __m128d f = _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(x + i), vlo), vscale);
+        f = _mm_min_pd(_mm_max_pd(f, zero), vlast);
+        const __m128i b = _mm_cvttpd_epi32(f);
+        const auto b0 = static_cast<std::uint32_t>(_mm_cvtsi128_si32(b));
+        const auto b1 = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_srli_si128(b, 4)));
+        idx[i] = static_cast<std::uint16_t>(b0);
+        idx[i + 1] = static_cast<std::uint16_t>(b1);
+        ++counts[b0];
+        ++counts[b1];
+    }
+    fineBinsScalar(x, i, n, lo, scale, last, idx, counts);
+}
+
+// Eight samples a step, the bins packed to 16 bits and stored, then counted.
+[[gnu::target("avx2")]] void fineBinsAvx2(const double* x, std::size_t n, double lo,
+                                          double scale, double last, std::uint16_t* idx,
+                                          std::uint32_t* counts)
+{
+    const __m256d vlo = _mm256_set1_pd(lo), vscale = _mm256_set1_pd(scale);
+    const __m256d vlast = _mm256_set1_pd(last), zero = _mm256_setzero_pd();
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m256d f0 = _mm256_mul_pd(_mm256_sub_pd(_mm256_loadu_pd(x + i), vlo), vscale);
+        __m256d f1 = _mm256_mul_pd(_mm256_sub_pd(_mm256_loadu_pd(x + i + 4), vlo), vscale);
+        f0 = _mm256_min_pd(_mm256_max_pd(f0, zero), vlast);
+        f1 = _mm256_min_pd(_mm256_max_pd(f1, zero), vlast);
+        const __m128i b =
+            _mm_packus_epi32(_mm256_cvttpd_epi32(f0), _mm256_cvttpd_epi32(f1)); // 0..65535
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(idx + i), b);
+        ++counts[_mm_extract_epi16(b, 0)];
+        ++counts[_mm_extract_epi16(b, 1)];
+        ++counts[_mm_extract_epi16(b, 2)];
+        ++counts[_mm_extract_epi16(b, 3)];
+        ++counts[_mm_extract_epi16(b, 4)];
+        ++counts[_mm_extract_epi16(b, 5)];
+        ++counts[_mm_extract_epi16(b, 6)];
+        ++counts[_mm_extract_epi16(b, 7)];
+    }
+    fineBinsScalar(x, i, n, lo, scale, last, idx, counts);
+}
+
+// Eight bins compared at a time; a group with a hit is taken sample by sample.
+void gatherSse2(const double* x, std::size_t n, const std::uint16_t* idx,
+                const std::uint16_t bins[3], std::size_t fill[3], double* out)
+{
+    const __m128i b0 = _mm_set1_epi16(static_cast<short>(bins[0]));
+    const __m128i b1 = _mm_set1_epi16(static_cast<short>(bins[1]));
+    const __m128i b2 = _mm_set1_epi16(static_cast<short>(bins[2]));
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        const __m128i w = _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx + i));
+        const __m128i hit = _mm_or_si128(
+            _mm_or_si128(_mm_cmpeq_epi16(w, b0), _mm_cmpeq_epi16(w, b1)), _mm_cmpeq_epi16(w, b2));
+        if (_mm_movemask_epi8(hit) != 0)
+            gatherScalar(x, i, i + 8, idx, bins, fill, out);
+    }
+    gatherScalar(x, i, n, idx, bins, fill, out);
+}
+
+// Sixteen at a time.
+[[gnu::target("avx2")]] void gatherAvx2(const double* x, std::size_t n, const std::uint16_t* idx,
+                                        const std::uint16_t bins[3], std::size_t fill[3],
+                                        double* out)
+{
+    const __m256i b0 = _mm256_set1_epi16(static_cast<short>(bins[0]));
+    const __m256i b1 = _mm256_set1_epi16(static_cast<short>(bins[1]));
+    const __m256i b2 = _mm256_set1_epi16(static_cast<short>(bins[2]));
+    std::size_t i = 0;
+    for (; i + 16 <= n; i += 16) {
+        const __m256i w = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + i));
+        const __m256i hit =
+            _mm256_or_si256(_mm256_or_si256(_mm256_cmpeq_epi16(w, b0), _mm256_cmpeq_epi16(w, b1)),
+                            _mm256_cmpeq_epi16(w, b2));
+        if (_mm256_movemask_epi8(hit) != 0)
+            gatherScalar(x, i, i + 16, idx, bins, fill, out);
+    }
+    gatherScalar(x, i, n, idx, bins, fill, out);
+}
+#endif
+
+// lo = min(lo, x) as `x < lo ? x : lo` lane by lane (minpd(x, lo) is exactly that), the
+// lanes then folded the same way: the values of the sequential loop. Compiled as whole
+// blocks so that the vectoriser needs no remainder.
+[[gnu::always_inline]] inline void blockExtremes(const double (&v)[5][kEdrBlock], double* lo,
+                                                 double* hi)
+{
+    constexpr std::size_t kLanes = 8;
+    for (int j = 0; j < 5; ++j) {
+        double l[kLanes], h[kLanes];
+        for (std::size_t k = 0; k < kLanes; ++k) {
+            l[k] = lo[j];
+            h[k] = hi[j];
+        }
+        for (std::size_t i = 0; i < kEdrBlock; i += kLanes)
+            for (std::size_t k = 0; k < kLanes; ++k) {
+                const double x = v[j][i + k];
+                l[k] = x < l[k] ? x : l[k];
+                h[k] = x > h[k] ? x : h[k];
+            }
+        for (std::size_t k = 0; k < kLanes; ++k) {
+            lo[j] = l[k] < lo[j] ? l[k] : lo[j];
+            hi[j] = h[k] > hi[j] ? h[k] : hi[j];
+        }
+    }
+}
+
+void blockExtremesBaseline(const double (&v)[5][kEdrBlock], double* lo, double* hi)
+{
+    blockExtremes(v, lo, hi);
+}
+
+#if defined(TRAJECTA_EDR_X86)
+[[gnu::target("avx2")]] void blockExtremesAvx2(const double (&v)[5][kEdrBlock], double* lo,
+                                               double* hi)
+{
+    blockExtremes(v, lo, hi);
+}
+#endif
+
+} // namespace
+
+void edrFineBins(EdrBlockIsa isa, const double* x, std::size_t n, double lo, double scale,
+                 double last, std::uint16_t* idx, std::uint32_t* counts)
+{
+#if defined(TRAJECTA_EDR_X86)
+    if (isa == EdrBlockIsa::Avx2)
+        fineBinsAvx2(x, n, lo, scale, last, idx, counts);
+    else
+        fineBinsSse2(x, n, lo, scale, last, idx, counts);
+#else
+    (void)isa;
+    fineBinsScalar(x, 0, n, lo, scale, last, idx, counts);
+#endif
+}
+
+void edrGatherBins(EdrBlockIsa isa, const double* x, std::size_t n, const std::uint16_t* idx,
+                   const std::uint16_t bins[3], std::size_t fill[3], double* out)
+{
+#if defined(TRAJECTA_EDR_X86)
+    if (isa == EdrBlockIsa::Avx2)
+        gatherAvx2(x, n, idx, bins, fill, out);
+    else
+        gatherSse2(x, n, idx, bins, fill, out);
+#else
+    (void)isa;
+    gatherScalar(x, 0, n, idx, bins, fill, out);
+#endif
+}
+
+void edrBlockExtremes(EdrBlockIsa isa, const double (&v)[5][kEdrBlock], double* lo, double* hi)
+{
+#if defined(TRAJECTA_EDR_X86)
+    if (isa == EdrBlockIsa::Avx2) {
+        blockExtremesAvx2(v, lo, hi);
+        return;
+    }
+#endif
+    (void)isa;
+    blockExtremesBaseline(v, lo, hi);
+}
+
+} // namespace trajecta::core

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
+#pragma once
+
+// The EDR Monte Carlo's summary of a kept output column (internal to montecarlo.cpp): the
+// fine histogram that locates the percentiles, and the gather of the few samples whose
+// order statistics they are, in vectorised loops (SSE2, and AVX2 chosen at run time).
+// Every sample's bin is the one edrBinOf() gives, bit for bit: the same subtraction,
+// multiplication, clamp and truncation, so the vectorised summary, the scalar one and the
+// re-drawn passes above the in-memory limit count alike (docs/edr-offaxis.md, "Monte Carlo
+// summary").
+
+#include "edr/montecarlobatch.h"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace trajecta::core {
+
+/// The bin of v among the bins [lo + b / scale, lo + (b + 1) / scale), b = 0 .. last:
+/// (v - lo) scale clamped to [0, last], truncated. NaN gives bin 0. Branch-free
+/// (maxsd/minsd); `last` is at most 2^31 - 1.
+[[gnu::always_inline]] inline std::size_t edrBinOf(double v, double lo, double scale, double last)
+{
+    const double f = (v - lo) * scale;
+    const double clamped = f > 0.0 ? (f < last ? f : last) : 0.0;
+    return static_cast<std::size_t>(static_cast<std::int64_t>(clamped));
+}
+
+/// The fine histogram of x[0, n): idx[i] = edrBinOf(x[i], lo, scale, last) (last < 65536)
+/// and ++counts[idx[i]] (counts has last + 1 entries, zero-filled by the caller).
+void edrFineBins(EdrBlockIsa isa, const double* x, std::size_t n, double lo, double scale,
+                 double last, std::uint16_t* idx, std::uint32_t* counts);
+
+/// Gathers the samples of x whose idx is one of bins[0..2], in sample order, to
+/// out[fill[q]++] for the first q with idx == bins[q] (bins may repeat).
+void edrGatherBins(EdrBlockIsa isa, const double* x, std::size_t n, const std::uint16_t* idx,
+                   const std::uint16_t bins[3], std::size_t fill[3], double* out);
+
+/// The extremes of x[0, kEdrBlock) folded into lo[0..4] and hi[0..4] for the five output
+/// columns v[j], as lo = min(lo, x) sample by sample would: the same values, and so the
+/// same bits unless an extreme is zero (-0 and +0 compare equal, and which one a sequence
+/// keeps depends on its order): a caller redoes a block whose extreme is zero in sample
+/// order. NaN is never taken, as by the sequential min.
+void edrBlockExtremes(EdrBlockIsa isa, const double (&v)[5][kEdrBlock], double* lo, double* hi);
+
+} // namespace trajecta::core

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
+#include "stats/random.h"
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define TRAJECTA_RANDOM_X86 1
+#endif
+
+namespace trajecta::core {
+
+namespace {
+
+void fillScalar(Xoshiro256Plus (&g)[4], double* out, std::size_t n)
+{
+    Xoshiro256Plus g0 = g[0], g1 = g[1], g2 = g[2], g3 = g[3];
+    for (std::size_t i = 0; i + 4 <= n; i += 4) {
+        out[i] = g0.next();
+        out[i + 1] = g1.next();
+        out[i + 2] = g2.next();
+        out[i + 3] = g3.next();
+    }
+    g[0] = g0;
+    g[1] = g1;
+    g[2] = g2;
+    g[3] = g3;
+}
+
+#if defined(TRAJECTA_RANDOM_X86)
+// The four lanes in one register: xoshiro256+'s step on each 64-bit element. The uniform
+// (r >> 11) 2^-53 without a 64-bit integer conversion (AVX2 has none): h = r >> 12 < 2^52
+// becomes a double exactly as the bits of 2^52 + h less 2^52, and bit 11 of r adds 2^-53:
+// h 2^-52 + b 2^-53 = (r >> 11) 2^-53, every step exact (53 bits fit a double).
+[[gnu::target("avx2")]] void fillAvx2(Xoshiro256Plus (&g)[4], double* out, std::size_t n)
+{
+    alignas(32) std::uint64_t a[4][4]; // [word][lane]
+    for (int l = 0; l < 4; ++l)
+        for (int w = 0; w < 4; ++w)
+            a[w][l] = g[l].s[w];
+    __m256i s0 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[0]));
+    __m256i s1 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[1]));
+    __m256i s2 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[2]));
+    __m256i s3 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[3]));
+    const __m256i exponent52 = _mm256_set1_epi64x(0x4330000000000000LL); // the bits of 2^52
+    const __m256i bit11 = _mm256_set1_epi64x(std::int64_t(1) << 11);
+    const __m256d two52 = _mm256_set1_pd(0x1.0p52), scale = _mm256_set1_pd(0x1.0p-52);
+    const __m256d lsb = _mm256_set1_pd(0x1.0p-53);
+    for (std::size_t i = 0; i + 4 <= n; i += 4) {
+        const __m256i r = _mm256_add_epi64(s0, s3);
+        const __m256i t = _mm256_slli_epi64(s1, 17);
+        s2 = _mm256_xor_si256(s2, s0);
+        s3 = _mm256_xor_si256(s3, s1);
+        s1 = _mm256_xor_si256(s1, s2);
+        s0 = _mm256_xor_si256(s0, s3);
+        s2 = _mm256_xor_si256(s2, t);
+        s3 = _mm256_or_si256(_mm256_slli_epi64(s3, 45), _mm256_srli_epi64(s3, 19));
+        const __m256i h = _mm256_or_si256(_mm256_srli_epi64(r, 12), exponent52);
+        const __m256d hd = _mm256_sub_pd(_mm256_castsi256_pd(h), two52);
+        const __m256i b = _mm256_cmpeq_epi64(_mm256_and_si256(r, bit11), bit11);
+        const __m256d bd = _mm256_and_pd(_mm256_castsi256_pd(b), lsb);
+        _mm256_storeu_pd(out + i, _mm256_add_pd(_mm256_mul_pd(hd, scale), bd));
+    }
+    _mm256_store_si256(reinterpret_cast<__m256i*>(a[0]), s0);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(a[1]), s1);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(a[2]), s2);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(a[3]), s3);
+    for (int l = 0; l < 4; ++l)
+        for (int w = 0; w < 4; ++w)
+            g[l].s[w] = a[w][l];
+}
+#endif
+
+} // namespace
+
+void xoshiroFillLanes(Xoshiro256Plus (&g)[4], double* out, std::size_t n, bool avx2)
+{
+#if defined(TRAJECTA_RANDOM_X86)
+    if (avx2) {
+        fillAvx2(g, out, n);
+        return;
+    }
+#endif
+    (void)avx2;
+    fillScalar(g, out, n);
+}
+
+bool xoshiroAvx2Available()
+{
+#if defined(TRAJECTA_RANDOM_X86)
+    static const bool has = [] {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("avx2") != 0;
+    }();
+    return has;
+#else
+    return false;
+#endif
+}
+
+} // namespace trajecta::core
