@@ -91,11 +91,13 @@ struct EdrMonteCarloSettings {
     /// kEdrGatherLimit; a test lowers it to make the bins divide again).
     std::size_t gatherLimit = kEdrGatherLimit;
     /// Which loop draws the samples. Auto: in blocks through the vectorised chain (its AVX2
-    /// version where the processor has AVX2) when every input is a constant or a uniform
-    /// inside its limits, else sample by sample (a normal or a truncated input takes a
-    /// varying count of random numbers). Reference forces sample by sample, Baseline the
-    /// blocks without AVX2, Avx2 the blocks with AVX2 (Baseline without it). Every loop
-    /// gives the same bits: a test holds them to each other sample by sample.
+    /// version where the processor has AVX2). When every input is a constant or a uniform
+    /// inside its limits, a block's inputs are drawn as columns from its uniforms at once;
+    /// a normal or a truncated input takes a varying count of random numbers, so its run
+    /// draws the block's inputs sample by sample (in the reference's order) and then runs
+    /// the blocked chain. Reference forces sample by sample throughout, Baseline the blocks
+    /// without AVX2, Avx2 the blocks with AVX2 (Baseline without it). Every loop gives the
+    /// same bits: a test holds them to each other sample by sample.
     enum class Loop { Auto, Reference, Baseline, Avx2 };
     Loop loop = Loop::Auto;
     /// Called from worker threads with the fraction done; return false to cancel.

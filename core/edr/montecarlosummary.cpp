@@ -63,9 +63,8 @@ void fineBinsSse2(const double* x, std::size_t n, double lo, double scale, doubl
 }
 
 // Eight samples a step, the bins packed to 16 bits and stored, then counted.
-[[gnu::target("avx2")]] void fineBinsAvx2(const double* x, std::size_t n, double lo,
-                                          double scale, double last, std::uint16_t* idx,
-                                          std::uint32_t* counts)
+[[gnu::target("avx2")]] void fineBinsAvx2(const double* x, std::size_t n, double lo, double scale,
+                                          double last, std::uint16_t* idx, std::uint32_t* counts)
 {
     const __m256d vlo = _mm256_set1_pd(lo), vscale = _mm256_set1_pd(scale);
     const __m256d vlast = _mm256_set1_pd(last), zero = _mm256_setzero_pd();

@@ -9,6 +9,8 @@
 #include "edr/corridor.h"
 #include "edr/map.h"
 #include "edr/montecarlo.h"
+#include "edr/montecarlobatch.h"
+#include "edr/montecarlosummary.h"
 #include "edr/pulse.h"
 #include "edr/recorder.h"
 #include "edr/vehicle.h"
@@ -136,6 +138,7 @@ private slots:
     void monteCarloRedrawnEqualsKept();
     void monteCarloBlocksMatchReference_data();
     void monteCarloBlocksMatchReference();
+    void monteCarloSummaryLoopsMatchScalar();
 };
 
 void TestEdrCorrection::publishedExample_data()
@@ -1015,6 +1018,79 @@ void TestEdrCorrection::monteCarloBlocksMatchReference()
                          edrOutputKey(EdrOutput(j)));
                 QVERIFY(sameDistribution(got.outputs[j], want.outputs[j]));
             }
+        }
+    }
+}
+
+void TestEdrCorrection::monteCarloSummaryLoopsMatchScalar()
+{
+    // The summary's vectorised loops (baseline SSE2 and AVX2) against edrBinOf and the
+    // sequential loops, on values that probe the clamp: NaN, infinities, -0, the ends and
+    // edges of the range, and a length that leaves a remainder.
+    const double lo = -1.5, span = 3.0, bins = 5120;
+    const double scale = bins / span, last = bins - 1;
+    std::vector<double> x;
+    const double inf = std::numeric_limits<double>::infinity();
+    for (double v : {std::nan(""), inf, -inf, -0.0, 0.0, lo, lo + span, lo - 1e-300, 1e300, -1e300})
+        x.push_back(v);
+    for (int b = 0; b <= 5120; b += 37) // bin edges and their neighbours
+        for (double e : {lo + b / scale, std::nextafter(lo + b / scale, -inf),
+                         std::nextafter(lo + b / scale, inf)})
+            x.push_back(e);
+    RandomStream rng(3, 0);
+    while (x.size() < 3001)
+        x.push_back(lo - 0.2 + (span + 0.4) * rng.uniform());
+    std::vector<std::uint16_t> want(x.size());
+    std::vector<std::uint32_t> wantCounts(5120, 0);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        want[i] = static_cast<std::uint16_t>(edrBinOf(x[i], lo, scale, last));
+        ++wantCounts[want[i]];
+    }
+    QCOMPARE(int(want[0]), 0);    // NaN
+    QCOMPARE(int(want[1]), 5119); // +inf
+    const std::uint16_t rank[3] = {want[500], want[1700], want[500]};
+    std::vector<double> wantGather[3];
+    for (std::size_t i = 0; i < x.size(); ++i)
+        for (int q = 0; q < 3; ++q)
+            if (want[i] == rank[q]) {
+                wantGather[q].push_back(x[i]);
+                break;
+            }
+    for (EdrBlockIsa isa : {EdrBlockIsa::Baseline, EdrBlockIsa::Avx2}) {
+        if (isa == EdrBlockIsa::Avx2 && !edrBlockAvx2Available())
+            continue;
+        std::vector<std::uint16_t> idx(x.size());
+        std::vector<std::uint32_t> counts(5120, 0);
+        edrFineBins(isa, x.data(), x.size(), lo, scale, last, idx.data(), counts.data());
+        QVERIFY(idx == want);
+        QVERIFY(counts == wantCounts);
+        std::vector<double> out(x.size());
+        std::size_t fill[3] = {0, wantGather[0].size(),
+                               wantGather[0].size() + wantGather[1].size()};
+        edrGatherBins(isa, x.data(), x.size(), idx.data(), rank, fill, out.data());
+        std::vector<double> all = wantGather[0];
+        all.insert(all.end(), wantGather[1].begin(), wantGather[1].end());
+        QCOMPARE(fill[1], all.size());
+        QVERIFY(std::memcmp(out.data(), all.data(), all.size() * sizeof(double)) == 0);
+        // Extremes of a block as the sequential min and max: NaN never taken.
+        double v[5][kEdrBlock];
+        for (int j = 0; j < 5; ++j)
+            for (std::size_t i = 0; i < kEdrBlock; ++i)
+                v[j][i] = x[(j * 700 + i * 3) % x.size()];
+        v[2][17] = std::nan("");
+        double l[5], h[5], ls[5], hs[5];
+        for (int j = 0; j < 5; ++j) {
+            l[j] = ls[j] = j == 4 ? -3.0 : inf;
+            h[j] = hs[j] = -inf;
+            for (std::size_t i = 0; i < kEdrBlock; ++i) {
+                ls[j] = std::min(ls[j], v[j][i]);
+                hs[j] = std::max(hs[j], v[j][i]);
+            }
+        }
+        edrBlockExtremes(isa, v, l, h);
+        for (int j = 0; j < 5; ++j) {
+            QCOMPARE(l[j], ls[j]);
+            QCOMPARE(h[j], hs[j]);
         }
     }
 }
