@@ -3368,6 +3368,10 @@
         <translation>&amp;Sachverständiger:</translation>
     </message>
     <message>
+        <source>&amp;Agency:</source>
+        <translation>Dienst&amp;stelle:</translation>
+    </message>
+    <message>
         <location line="+1"/>
         <source>&amp;Date:</source>
         <translation>&amp;Datum:</translation>
@@ -4633,6 +4637,10 @@
         <location line="+3"/>
         <source>Investigator: %1</source>
         <translation>Sachverständiger: %1</translation>
+    </message>
+    <message>
+        <source>Agency: %1</source>
+        <translation>Dienststelle: %1</translation>
     </message>
     <message>
         <location line="+2"/>

@@ -3368,6 +3368,10 @@
         <translation>&amp;Investigador:</translation>
     </message>
     <message>
+        <source>&amp;Agency:</source>
+        <translation>&amp;Organismo:</translation>
+    </message>
+    <message>
         <location filename="../ui/mainwindow.cpp" line="655"/>
         <source>&amp;Date:</source>
         <translation>&amp;Fecha:</translation>
@@ -4633,6 +4637,10 @@
         <location filename="../ui/report/reportwriter.cpp" line="138"/>
         <source>Investigator: %1</source>
         <translation>Investigador: %1</translation>
+    </message>
+    <message>
+        <source>Agency: %1</source>
+        <translation>Organismo: %1</translation>
     </message>
     <message>
         <location filename="../ui/report/reportwriter.cpp" line="140"/>

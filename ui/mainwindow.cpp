@@ -680,12 +680,16 @@ void MainWindow::editCaseDetails()
     const CaseDocument::Details old = m_doc->details();
     auto* title = new QLineEdit(old.title, &dialog);
     auto* investigator = new QLineEdit(old.investigator, &dialog);
+    investigator->setObjectName(QStringLiteral("DetailsInvestigator"));
+    auto* agency = new QLineEdit(old.agency, &dialog);
+    agency->setObjectName(QStringLiteral("DetailsAgency"));
     auto* date = new QLineEdit(old.date, &dialog);
     date->setPlaceholderText(tr("YYYY-MM-DD"));
     auto* notes = new QPlainTextEdit(old.notes, &dialog);
     notes->setTabChangesFocus(true);
     form->addRow(tr("&Title:"), title);
     form->addRow(tr("&Investigator:"), investigator);
+    form->addRow(tr("&Agency:"), agency);
     form->addRow(tr("&Date:"), date);
     form->addRow(tr("&Notes:"), notes);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
@@ -698,7 +702,7 @@ void MainWindow::editCaseDetails()
     if (dialog.exec() != QDialog::Accepted)
         return;
     m_doc->setDetails({title->text().trimmed(), investigator->text().trimmed(),
-                       date->text().trimmed(), notes->toPlainText()});
+                       agency->text().trimmed(), date->text().trimmed(), notes->toPlainText()});
 }
 
 void MainWindow::showManual()

@@ -27,8 +27,9 @@ using nlohmann::ordered_json;
 
 namespace {
 
-const std::vector<std::string> kTopKeys{"trajecta", "title",      "notes", "investigator", "date",
-                                        "units",    "pedestrian", "edr",   "exercise"};
+const std::vector<std::string> kTopKeys{"trajecta", "title", "notes",      "investigator",
+                                        "agency",   "date",  "units",      "pedestrian",
+                                        "edr",      "exercise"};
 const std::vector<std::string> kPedestrianKeys{"impact", "inputs", "measured",    "fit",
                                                "solve",  "skid",   "impact_point"};
 const std::vector<std::string> kImpactPointKeys{"rest_position", "recorded_dv"};
@@ -385,6 +386,8 @@ Case readDocument(JsonReader& r, const json& doc, const std::filesystem::path& b
         c.notes = *s;
     if (auto s = r.string(doc, "", "investigator"))
         c.investigator = *s;
+    if (auto s = r.string(doc, "", "agency"))
+        c.agency = *s;
     if (auto s = r.string(doc, "", "date"))
         c.date = *s;
     if (auto s = r.string(doc, "", "units")) {
@@ -797,6 +800,8 @@ ordered_json caseToOrderedJson(const Case& c)
         o["notes"] = c.notes;
     if (!c.investigator.empty())
         o["investigator"] = c.investigator;
+    if (!c.agency.empty())
+        o["agency"] = c.agency;
     if (!c.date.empty())
         o["date"] = c.date;
     o["units"] = unitSystemName(c.units);

@@ -30,7 +30,7 @@ inline constexpr int kCaseFormatVersion = 1;
 /// A whole case file.
 struct Case {
     int version = kCaseFormatVersion;
-    std::string title, notes, investigator, date;
+    std::string title, notes, investigator, agency, date;
     UnitSystem units = UnitSystem::Imperial;
     std::optional<PedestrianCase> pedestrian;
     /// The `edr` section, read once by the case reader (casefile/edrsection.h) and written

@@ -120,9 +120,14 @@ void TestCaseFile::keyOrder()
 {
     Case c = readCase(
         wrapCase(json::object(),
-                 {{"date", "2017-06-14"}, {"investigator", "I"}, {"notes", "N"}, {"title", "T"}}),
+                 {{"date", "2017-06-14"},
+                  {"agency", "A"},
+                  {"investigator", "I"},
+                  {"notes", "N"},
+                  {"title", "T"}}),
         "order");
     QCOMPARE(QString::fromStdString(c.investigator), QString("I"));
+    QCOMPARE(QString::fromStdString(c.agency), QString("A"));
     QCOMPARE(QString::fromStdString(c.date), QString("2017-06-14"));
     c.edr = EdrCase{};
     const std::string text = writeCase(c);
@@ -130,7 +135,8 @@ void TestCaseFile::keyOrder()
     QVERIFY(at("trajecta") < at("title"));
     QVERIFY(at("title") < at("notes"));
     QVERIFY(at("notes") < at("investigator"));
-    QVERIFY(at("investigator") < at("date"));
+    QVERIFY(at("investigator") < at("agency"));
+    QVERIFY(at("agency") < at("date"));
     QVERIFY(at("date") < at("units"));
     QVERIFY(at("units") < at("pedestrian"));
     QVERIFY(at("pedestrian") < at("edr"));

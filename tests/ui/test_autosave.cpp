@@ -95,6 +95,7 @@ private slots:
     void changedOnDiskIsNoticed();
     void changedOnDiskPromptAppears();
     void autosaveRoundTrip();
+    void untitledExampleCopyRecovers();
     void recoveryFilesGoAfterSaveAndDiscard();
     void killDuringSave();
     void killAfterAutosaveRecovers();
@@ -335,6 +336,44 @@ void TestAutosave::autosaveRoundTrip()
     QVERIFY(other.changedOnDisk());
     ui::Autosave::discard(orphans[0]);
     QVERIFY(ui::Autosave::orphans().isEmpty());
+}
+
+// An untitled copy of a bundled example with pulse tables (IPTM) reads them from the folder it
+// was copied to, not from the folder of a case file it does not have: recovering it after a
+// crash reads them from there too.
+void TestAutosave::untitledExampleCopyRecovers()
+{
+    const QString folder = QDir(m_dir).filePath(QStringLiteral("examples"));
+    QVERIFY(QDir().mkpath(folder));
+    for (const char* name : {"iptm2018-test3.trajecta.json", "iptm2018-test3-edr-A.csv",
+                             "iptm2018-test3-edr-C.csv"})
+        QVERIFY(QFile::copy(example(name), QDir(folder).filePath(QLatin1String(name))));
+    ui::CaseDocument doc;
+    QString error;
+    QVERIFY2(doc.openText(readAll(QDir(folder).filePath(
+                              QStringLiteral("iptm2018-test3.trajecta.json"))),
+                          QStringLiteral("iptm2018-test3.trajecta.json"), &error, folder),
+             qPrintable(error));
+    QVERIFY(doc.filePath().isEmpty());
+    ui::CaseDocument::Details details = doc.details();
+    details.notes = QStringLiteral("recovered after a crash");
+    doc.setDetails(details);
+    QVERIFY(doc.isModified());
+    ui::Autosave autosave(&doc);
+    QVERIFY2(autosave.autosaveNow(&error), qPrintable(error));
+    const QString orphanPath =
+        QDir(ui::Autosave::directory()).filePath(QStringLiteral("session-orphan.json"));
+    QVERIFY(QFile::copy(autosave.recoveryPath(), orphanPath));
+    const QList<ui::RecoveryFile> orphans = ui::Autosave::orphans();
+    QCOMPARE(orphans.size(), 1);
+
+    ui::CaseDocument other;
+    QVERIFY2(ui::Autosave::restore(orphans[0], &other, &error), qPrintable(error));
+    QCOMPARE(core::writeCase(other.caseData()), core::writeCase(doc.caseData()));
+    QVERIFY(other.filePath().isEmpty());
+    QVERIFY(other.isModified());
+    QCOMPARE(other.details().notes, details.notes);
+    ui::Autosave::discard(orphans[0]);
 }
 
 void TestAutosave::recoveryFilesGoAfterSaveAndDiscard()

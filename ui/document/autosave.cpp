@@ -158,6 +158,9 @@ bool Autosave::autosaveNow(QString* error)
     o[QStringLiteral("format")] = QLatin1String(kFormat);
     o[QStringLiteral("version")] = kVersion;
     o[QStringLiteral("path")] = m_doc->filePath();
+    // The folder the case's pulse tables are read from: for an untitled case (a bundled
+    // example's copy) it is not the folder of `path`.
+    o[QStringLiteral("folder")] = QString::fromStdString(m_doc->caseData().baseDir.string());
     o[QStringLiteral("name")] = m_doc->displayName();
     o[QStringLiteral("modified")] = m_doc->isModified();
     o[QStringLiteral("units")] = QString::fromStdString(core::unitSystemName(m_doc->unitSystem()));
@@ -217,6 +220,7 @@ bool Autosave::restore(const RecoveryFile& file, CaseDocument* doc, QString* err
     }
     if (!doc->restoreRecovered(o.value(QStringLiteral("case")).toString().toUtf8(),
                                o.value(QStringLiteral("path")).toString(),
+                               o.value(QStringLiteral("folder")).toString(),
                                stampFromJson(o.value(QStringLiteral("stamp")).toObject()),
                                o.value(QStringLiteral("modified")).toBool(), error))
         return false;

@@ -181,15 +181,17 @@ bool CaseDocument::changedOnDisk() const
 }
 
 bool CaseDocument::restoreRecovered(const QByteArray& caseText, const QString& path,
-                                    const DiskStamp& stamp, bool modified, QString* error)
+                                    const QString& folder, const DiskStamp& stamp, bool modified,
+                                    QString* error)
 {
     try {
         const QFileInfo info(path);
         const std::string name =
             path.isEmpty() ? tr("recovered case").toStdString() : info.fileName().toStdString();
         const std::filesystem::path base =
-            path.isEmpty() ? std::filesystem::path()
-                           : std::filesystem::path(info.absolutePath().toStdString());
+            !folder.isEmpty() ? std::filesystem::path(folder.toStdString())
+            : path.isEmpty()  ? std::filesystem::path()
+                              : std::filesystem::path(info.absolutePath().toStdString());
         reset(core::readCaseOrExercise(caseText.toStdString(), name, base), path);
     } catch (const std::exception& e) {
         if (error)
@@ -631,7 +633,8 @@ private:
 CaseDocument::Details CaseDocument::details() const
 {
     return {QString::fromStdString(m_case.title), QString::fromStdString(m_case.investigator),
-            QString::fromStdString(m_case.date), QString::fromStdString(m_case.notes)};
+            QString::fromStdString(m_case.agency), QString::fromStdString(m_case.date),
+            QString::fromStdString(m_case.notes)};
 }
 
 void CaseDocument::setDetails(const Details& details)
@@ -645,6 +648,7 @@ void CaseDocument::restoreDetails(const Details& details)
 {
     m_case.title = details.title.toStdString();
     m_case.investigator = details.investigator.toStdString();
+    m_case.agency = details.agency.toStdString();
     m_case.date = details.date.toStdString();
     m_case.notes = details.notes.toStdString();
     // The analysis does not read the details: it stays the analysis of the case.

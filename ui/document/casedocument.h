@@ -78,10 +78,11 @@ public:
     /// The stamp of filePath() when it was opened or last saved (kept by the autosave).
     const DiskStamp& diskStampAtLoad() const { return m_diskStamp; }
     /// Puts recovered work in place (document/autosave.h): the case text, the file it
-    /// belongs to (empty for an untitled case), that file's stamp when it was opened, and
-    /// whether it had unsaved changes.
-    bool restoreRecovered(const QByteArray& caseText, const QString& path, const DiskStamp& stamp,
-                          bool modified, QString* error);
+    /// belongs to (empty for an untitled case), the folder its pulse tables are read from
+    /// (empty: the folder of `path`), that file's stamp when it was opened, and whether it had
+    /// unsaved changes.
+    bool restoreRecovered(const QByteArray& caseText, const QString& path, const QString& folder,
+                          const DiskStamp& stamp, bool modified, QString* error);
 
     // The core's analysis of the case as it is now: the full analysis when one was run
     // since the last edit (and not cancelled), else the forward stage of the last edit.
@@ -163,7 +164,7 @@ public:
 
     /// The case's own details, printed at the head of the report.
     struct Details {
-        QString title, investigator, date, notes;
+        QString title, investigator, agency, date, notes;
         bool operator==(const Details&) const = default;
     };
     Details details() const;

@@ -145,6 +145,8 @@ void ReportWriter::Impl::titleBlock(ReportLayout& l) const
     QStringList meta;
     if (!c.investigator.empty())
         meta << tr("Investigator: %1").arg(qs(c.investigator));
+    if (!c.agency.empty())
+        meta << tr("Agency: %1").arg(qs(c.agency));
     if (!c.date.empty())
         meta << tr("Date: %1").arg(qs(c.date));
     meta << tr("Case file: %1").arg(options.caseFileName);
