@@ -575,7 +575,7 @@ void TestFinish::unitSwitchMarksModified()
 void TestFinish::saveAsNameAndShortcut()
 {
     ui::CaseDocument* doc = m_window->document();
-    doc->setDetails({QStringLiteral("S8: wrap / 2017?"), {}, {}, {}});
+    doc->setDetails({QStringLiteral("S8: wrap / 2017?"), {}, {}, {}, {}});
     const QString name = m_window->suggestedFileName();
     for (QChar bad : QStringLiteral(":/\\*?\"<>|"))
         QVERIFY2(!name.contains(bad), qPrintable(name));
@@ -608,13 +608,16 @@ void TestFinish::caseDetailsAreUndoable()
     ui::CaseDocument* doc = m_window->document();
     const ui::CaseDocument::Details before = doc->details();
     const ui::CaseDocument::Details after{QStringLiteral("Case 17-0042"),
-                                          QStringLiteral("A. Reyes"), QStringLiteral("2017-06-14"),
-                                          QStringLiteral("Dry road.")};
+                                          QStringLiteral("A. Reyes"),
+                                          QStringLiteral("County Sheriff's Office"),
+                                          QStringLiteral("2017-06-14"), QStringLiteral("Dry road.")};
     doc->setDetails(after);
     QVERIFY(doc->isModified());
     QCOMPARE(doc->details(), after);
     QCOMPARE(QString::fromStdString(doc->caseData().investigator), QStringLiteral("A. Reyes"));
     QVERIFY(m_window->windowTitle().contains(QStringLiteral("Case 17-0042")) ||
+    QCOMPARE(QString::fromStdString(doc->caseData().agency),
+             QStringLiteral("County Sheriff's Office"));
             !doc->filePath().isEmpty());
     doc->undoStack()->undo();
     QCOMPARE(doc->details(), before);
