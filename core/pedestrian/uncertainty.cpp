@@ -206,19 +206,52 @@ std::vector<std::string> tiedNotes(const PedestrianUncertaintyProblem& p)
 /// Percentile with a distribution-free 95 % confidence interval: the number of samples
 /// below the true p-quantile is binomial(n, p), so the order statistics at
 /// n p -+ 1.96 sqrt(n p (1 - p)) bracket it with about 95 % probability.
+// The 0-based ranks of the interval's ends among n values (n >= 1).
+std::pair<std::size_t, std::size_t> confidenceRanks(std::size_t count, double p)
+{
+    const double n = double(count);
+    const double half = 1.96 * std::sqrt(n * p * (1.0 - p));
+    const double lo = std::floor(n * p - half) - 1.0, hi = std::ceil(n * p + half) - 1.0;
+    return {std::size_t(std::clamp(lo, 0.0, n - 1.0)), std::size_t(std::clamp(hi, 0.0, n - 1.0))};
+}
+
+// `s` holds at least the order statistics percentile() reads at their ranks (sorted, or
+// placed there by selectOrderStatistics).
 Percentile percentile(const std::vector<double>& s, double p)
 {
     Percentile r;
     r.p = p;
     if (s.empty())
         return r;
-    const double n = double(s.size());
-    r.value = percentileOfSorted(s, p); // the shared rule (stats/percentile.h)
-    const double half = 1.96 * std::sqrt(n * p * (1.0 - p));
-    const double lo = std::floor(n * p - half) - 1.0, hi = std::ceil(n * p + half) - 1.0;
-    r.ciLow = s[std::size_t(std::clamp(lo, 0.0, n - 1.0))];
-    r.ciHigh = s[std::size_t(std::clamp(hi, 0.0, n - 1.0))];
+    r.value = s[percentileRank(p, s.size())]; // the shared rule (stats/percentile.h)
+    const auto [lo, hi] = confidenceRanks(s.size(), p);
+    r.ciLow = s[lo];
+    r.ciHigh = s[hi];
     return r;
+}
+
+constexpr double kSummaryPercentiles[3] = {0.05, 0.50, 0.95};
+
+// Reorders `values` so that each of the summary's order statistics (extremes, percentiles
+// and their intervals' ends) sits at its rank, as after a sort: nth_element for each rank
+// in turn on what lies above the last, about a linear pass each instead of the sort's
+// log2(n) passes. The values at those ranks are the sorted ones exactly.
+void selectOrderStatistics(std::vector<double>& values)
+{
+    const std::size_t n = values.size();
+    std::vector<std::size_t> ranks{0, n - 1};
+    for (double p : kSummaryPercentiles) {
+        const auto [lo, hi] = confidenceRanks(n, p);
+        ranks.insert(ranks.end(), {percentileRank(p, n), lo, hi});
+    }
+    std::sort(ranks.begin(), ranks.end());
+    ranks.erase(std::unique(ranks.begin(), ranks.end()), ranks.end());
+    auto from = values.begin();
+    for (std::size_t k : ranks) {
+        const auto at = values.begin() + static_cast<std::ptrdiff_t>(k);
+        std::nth_element(from, at, values.end());
+        from = at + 1;
+    }
 }
 
 } // namespace
@@ -402,7 +435,8 @@ std::vector<double> tally(const SampleRun& run, const std::vector<SampledInput>&
     return valid;
 }
 
-/// Mean, sd, extremes, percentiles and histogram of the valid values (sorted here).
+/// Mean, sd, extremes, percentiles and histogram of the valid values (sorted here when the
+/// samples are kept, else only their order statistics selected).
 void summarise(std::vector<double>& values, const MonteCarloOptions& options, MonteCarloResult& res)
 {
     // Stable statistics: sum in sample order (independent of the thread count).
@@ -414,12 +448,15 @@ void summarise(std::vector<double>& values, const MonteCarloOptions& options, Mo
     for (double v : values)
         ss += (v - res.mean) * (v - res.mean);
     res.sd = values.size() > 1 ? std::sqrt(ss / double(values.size() - 1)) : 0.0;
-    std::sort(values.begin(), values.end());
+    if (options.keepSamples)
+        std::sort(values.begin(), values.end());
+    else
+        selectOrderStatistics(values);
     res.min = values.front();
     res.max = values.back();
-    res.p05 = percentile(values, 0.05);
-    res.p50 = percentile(values, 0.50);
-    res.p95 = percentile(values, 0.95);
+    res.p05 = percentile(values, kSummaryPercentiles[0]);
+    res.p50 = percentile(values, kSummaryPercentiles[1]);
+    res.p95 = percentile(values, kSummaryPercentiles[2]);
     const int bins = std::max(1, options.bins);
     res.binEdges.resize(std::size_t(bins) + 1);
     res.binCounts.assign(std::size_t(bins), 0);

@@ -388,6 +388,21 @@ void TestStats::pedestrianSameBytesAnyThreads()
     QCOMPARE(one.p05.value, percentileOfSorted(one.samples, 0.05));
     QCOMPARE(one.p50.value, percentileOfSorted(one.samples, 0.50));
     QCOMPARE(one.p95.value, percentileOfSorted(one.samples, 0.95));
+    // Without the samples kept, the summary selects its order statistics instead of
+    // sorting: the same extremes, percentiles and interval ends, bit for bit.
+    o.keepSamples = false;
+    const MonteCarloResult selected = pedestrianMonteCarlo(p, o);
+    QVERIFY(selected.samples.empty());
+    for (const auto& [a, b] : {std::pair{one.p05, selected.p05}, std::pair{one.p50, selected.p50},
+                               std::pair{one.p95, selected.p95}}) {
+        QCOMPARE(b.value, a.value);
+        QCOMPARE(b.ciLow, a.ciLow);
+        QCOMPARE(b.ciHigh, a.ciHigh);
+    }
+    QCOMPARE(selected.min, one.min);
+    QCOMPARE(selected.max, one.max);
+    QCOMPARE(selected.binCounts, one.binCounts);
+    QCOMPARE(selected.mean, one.mean);
 }
 
 void TestStats::edrSameBytesAnyThreads()
