@@ -13,6 +13,7 @@
 add_library(trajecta_render STATIC
   displayunits.h displayunits.cpp
   figurestyle.h figurestyle.cpp
+  textfit.h textfit.cpp
   viridis.h viridis.cpp
   figure.h figure.cpp
   chartfigure.h chartfigure.cpp

@@ -4,17 +4,18 @@
 #include "render/chartfigure.h"
 
 #include "render/displayunits.h"
+#include "render/textfit.h"
 
 #include <QAreaSeries>
 #include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QLegend>
-#include <QLegendMarker>
 #include <QLineSeries>
 #include <QPainter>
 #include <QScatterSeries>
 #include <QValueAxis>
 
+#include <algorithm>
 #include <cmath>
 
 namespace trajecta::render {
@@ -31,22 +32,11 @@ ChartFigure::ChartFigure(core::UnitSystem units, const FigureStyle& style, const
     m_chart->setBackgroundRoundness(0);
     m_chart->setDropShadowEnabled(false);
     m_chart->layout()->setContentsMargins(0, 0, 0, 0);
-    QLegend* legend = m_chart->legend();
-    legend->setAlignment(Qt::AlignLeft);
-    legend->detachFromChart();
-    legend->setBackgroundVisible(true);
-    // Each entry drawn with its series' own pen (a dashed bound as a dashed line, a point as
-    // its marker), not a filled square: the Wood and Searle bounds must be told apart.
-    legend->setMarkerShape(QLegend::MarkerShapeFromSeries);
-    QObject::connect(m_chart, &QChart::plotAreaChanged, m_chart, [this] { placeLegend(); });
+    // The figure draws its own legend strip (drawLegend).
+    m_chart->legend()->setVisible(false);
 }
 
-ChartFigure::~ChartFigure()
-{
-    // The chart goes with the scene; disconnect first so that no signal reaches a half
-    // destroyed figure.
-    QObject::disconnect(m_chart, nullptr, m_chart, nullptr);
-}
+ChartFigure::~ChartFigure() = default;
 
 QValueAxis* ChartFigure::addAxis(Qt::Alignment alignment)
 {
@@ -112,11 +102,6 @@ void ChartFigure::applyStyle()
         a->setGridLinePen(QPen(st.grid(), pt(st.thinPt * 0.8)));
         a->setMinorGridLinePen(QPen(st.grid(), pt(st.thinPt * 0.5)));
     }
-    QLegend* legend = m_chart->legend();
-    legend->setFont(st.font(st.smallPt, upp));
-    legend->setLabelColor(st.foreground());
-    legend->setBrush(st.legendFill());
-    legend->setPen(QPen(st.muted(), pt(st.thinPt * 0.8)));
     for (const Styled& s : m_series)
         styleSeries(s);
 }
@@ -129,20 +114,8 @@ void ChartFigure::setTitle(const QString& title)
 
 void ChartFigure::fitTitle()
 {
-    const QFontMetricsF fm(m_chart->titleFont());
-    const double room = size().width() - 2.0 * pt(6);
-    QString text = m_title.toHtmlEscaped();
-    if (fm.horizontalAdvance(m_title) > room) {
-        // Break at the space nearest the middle, so that both lines are about as wide.
-        const qsizetype middle = m_title.size() / 2;
-        qsizetype best = -1;
-        for (qsizetype i = m_title.indexOf(' '); i >= 0; i = m_title.indexOf(' ', i + 1))
-            if (best < 0 || std::abs(i - middle) < std::abs(best - middle))
-                best = i;
-        if (best > 0)
-            text = m_title.left(best).toHtmlEscaped() + QStringLiteral("<br>") +
-                   m_title.mid(best + 1).toHtmlEscaped();
-    }
+    const QString text =
+        fittedTitle(m_title, QFontMetricsF(m_chart->titleFont()), size().width() - 2.0 * pt(6));
     if (m_chart->title() != text)
         m_chart->setTitle(text);
 }
@@ -154,8 +127,7 @@ void ChartFigure::relayout()
     const QRectF r(QPointF(0, 0), size());
     m_scene.setSceneRect(r);
     m_chart->setGeometry(r);
-    m_chart->layout()->activate();
-    placeLegend();
+    layoutDecorations();
 }
 
 void ChartFigure::draw(QPainter* p)
@@ -166,6 +138,7 @@ void ChartFigure::draw(QPainter* p)
     m_chart->layout()->activate();
     const QRectF r(QPointF(0, 0), size());
     m_scene.render(p, r, r, Qt::IgnoreAspectRatio);
+    drawLegend(p);
     if (!m_message.isEmpty()) {
         p->setPen(style().foreground());
         p->setFont(style().font(style().fontPt, unitsPerPoint()));
@@ -178,12 +151,6 @@ QRectF ChartFigure::plotArea() const
 {
     m_chart->layout()->activate();
     return m_chart->plotArea();
-}
-
-QRectF ChartFigure::legendRect() const
-{
-    QLegend* legend = m_chart->legend();
-    return legend->isVisible() ? legend->geometry() : QRectF();
 }
 
 QPointF ChartFigure::toValue(const QPointF& px, QAbstractSeries* series) const
@@ -203,54 +170,164 @@ void ChartFigure::setMessage(const QString& text)
     m_message = text;
 }
 
+namespace {
+bool hasPoints(QAbstractSeries* s)
+{
+    if (auto* area = qobject_cast<QAreaSeries*>(s))
+        return area->upperSeries() && area->upperSeries()->count() > 0;
+    auto* xy = qobject_cast<QXYSeries*>(s);
+    return xy && xy->count() > 0;
+}
+
+// The legend's geometry in points: a line sample, the gap before its label, the space
+// between entries in a row, and the padding inside the box.
+constexpr double kSamplePt = 16.0, kGapPt = 3.0, kSpacingPt = 9.0, kPadPt = 3.0;
+} // namespace
+
+void ChartFigure::setLegendEntries(std::vector<LegendEntry> entries)
+{
+    m_legend = std::move(entries);
+    m_customLegend = true;
+}
+
+std::vector<ChartFigure::LegendEntry> ChartFigure::shownEntries() const
+{
+    std::vector<LegendEntry> out;
+    if (m_customLegend) {
+        for (const LegendEntry& e : m_legend)
+            if (hasPoints(e.series))
+                out.push_back(e);
+    } else {
+        for (const Styled& s : m_series)
+            if (!s.series->name().isEmpty() && hasPoints(s.series))
+                out.push_back({s.series, s.series->name()});
+    }
+    return out;
+}
+
+QStringList ChartFigure::legendTexts() const
+{
+    QStringList out;
+    for (const auto& [entry, box] : m_legendLayout)
+        out << entry.label;
+    return out;
+}
+
 void ChartFigure::updateLegend()
 {
-    int shown = 0;
-    for (QLegendMarker* m : m_chart->legend()->markers()) {
-        QAbstractSeries* s = m->series();
-        bool empty = false;
-        if (auto* xy = qobject_cast<QXYSeries*>(s))
-            empty = xy->count() == 0;
-        else if (auto* area = qobject_cast<QAreaSeries*>(s))
-            empty = !area->upperSeries() || area->upperSeries()->count() == 0;
-        m->setVisible(!empty);
-        shown += !empty;
-    }
-    m_chart->legend()->setVisible(shown > 0);
-    placeLegend();
+    layoutDecorations();
 }
 
-QSizeF ChartFigure::legendSize() const
+void ChartFigure::fitAxes(const QRectF&) {}
+
+void ChartFigure::layoutDecorations()
 {
-    // A detached legend is not sized by the chart, and its size hint does not count its
-    // rows. Qt Charts gives each entry its text's line height plus about 10 pixels of fixed
-    // padding (whatever the resolution), and a marker about a line high before the label.
-    QLegend* legend = m_chart->legend();
-    const QFontMetricsF fm(legend->font());
-    double width = 0.0;
-    int rows = 0;
-    for (QLegendMarker* m : legend->markers())
-        if (m->isVisible()) {
-            width = std::max(width, fm.horizontalAdvance(m->label()));
-            ++rows;
+    layoutLegend();
+    m_chart->layout()->activate();
+    fitAxes(m_chart->plotArea());
+    m_chart->layout()->activate();
+    fitAxisTitles();
+}
+
+void ChartFigure::layoutLegend()
+{
+    const FigureStyle& st = style();
+    const QFontMetricsF fm(st.font(st.smallPt, unitsPerPoint()));
+    const double rowHeight = fm.height() * 1.3, pad = pt(kPadPt), margin = pt(3);
+    const double room = size().width() - 2 * margin - 2 * pad;
+    const std::vector<LegendEntry> entries = shownEntries();
+    std::vector<double> widths;
+    for (const LegendEntry& e : entries)
+        widths.push_back(pt(kSamplePt + kGapPt) + fm.horizontalAdvance(e.label));
+    std::vector<QPointF> cells; // (x, row) from the strip's inner left edge
+    double inner = 0.0;         // the widest row
+    if (m_legendColumns && !widths.empty()) {
+        const double cell = *std::max_element(widths.begin(), widths.end()) + pt(kSpacingPt);
+        const int n = static_cast<int>(widths.size());
+        const int columns = std::clamp(static_cast<int>((room + pt(kSpacingPt)) / cell), 1, n);
+        for (int k = 0; k < n; ++k)
+            cells.emplace_back((k % columns) * cell, k / columns);
+        inner = columns * cell - pt(kSpacingPt);
+    } else {
+        cells = flowRows(widths, room, pt(kSpacingPt));
+        for (size_t k = 0; k < cells.size(); ++k)
+            inner = std::max(inner, cells[k].x() + widths[k]);
+    }
+    const int rows = cells.empty() ? 0 : static_cast<int>(cells.back().y()) + 1;
+    const double height = rows > 0 ? rows * rowHeight + 2 * pad : 0.0;
+    const double width = std::min(size().width() - 2 * margin, inner + 2 * pad);
+    const double left = m_legendColumns ? (size().width() - width) / 2.0 : margin;
+    const double top = size().height() - margin - height;
+    m_legendRect = rows > 0 ? QRectF(left, top, width, height) : QRectF();
+    m_legendLayout.clear();
+    for (size_t k = 0; k < entries.size(); ++k)
+        m_legendLayout.push_back(
+            {entries[k], QRectF(left + pad + cells[k].x(), top + pad + cells[k].y() * rowHeight,
+                                widths[k], rowHeight)});
+    // The chart keeps the strip free: the x axis and its title end above it.
+    const int m = int(pt(3));
+    const QMargins margins(m, m, m, m + (rows > 0 ? int(std::ceil(height + pt(2))) : 0));
+    if (m_chart->margins() != margins)
+        m_chart->setMargins(margins);
+}
+
+void ChartFigure::drawLegend(QPainter* p) const
+{
+    if (m_legendRect.isEmpty())
+        return;
+    const FigureStyle& st = style();
+    p->save();
+    p->setRenderHint(QPainter::Antialiasing);
+    p->setPen(QPen(st.muted(), pt(st.thinPt * 0.8)));
+    p->setBrush(st.legendFill());
+    p->drawRect(m_legendRect);
+    p->setFont(st.font(st.smallPt, unitsPerPoint()));
+    for (const auto& [entry, r] : m_legendLayout) {
+        // Each entry drawn as its series is: the pen with its dashes, the band's fill, the
+        // point's marker.
+        const QRectF sample(r.left(), r.top(), pt(kSamplePt), r.height());
+        const QPointF c = sample.center();
+        if (auto* area = qobject_cast<QAreaSeries*>(entry.series)) {
+            p->setPen(Qt::NoPen);
+            p->setBrush(area->brush());
+            p->drawRect(sample.adjusted(0.0, r.height() * 0.2, 0.0, -r.height() * 0.2));
+        } else if (auto* scatter = qobject_cast<QScatterSeries*>(entry.series)) {
+            const double d = scatter->markerSize();
+            const QRectF mark(c.x() - d / 2, c.y() - d / 2, d, d);
+            p->setPen(QPen(scatter->borderColor(), pt(0.5)));
+            p->setBrush(scatter->color());
+            if (scatter->markerShape() == QScatterSeries::MarkerShapeRectangle)
+                p->drawRect(mark);
+            else
+                p->drawEllipse(mark);
+        } else if (auto* line = qobject_cast<QXYSeries*>(entry.series)) {
+            p->setPen(line->pen());
+            p->setBrush(Qt::NoBrush);
+            p->drawLine(QPointF(sample.left(), c.y()), QPointF(sample.right(), c.y()));
         }
-    return QSizeF(width + 1.6 * fm.height() + 24.0 + pt(4),
-                  rows * (fm.height() + 10.5) + 14.0 + pt(3));
-}
-
-QRectF ChartFigure::legendGeometry(const QRectF& plot, const QSizeF& size) const
-{
-    return QRectF(plot.topLeft() + QPointF(pt(4.5), pt(4.5)), size);
-}
-
-void ChartFigure::placeLegend()
-{
-    QLegend* legend = m_chart->legend();
-    const QRectF g = legendGeometry(m_chart->plotArea(), legendSize());
-    if (legend->geometry() != g) {
-        legend->setGeometry(g);
-        legend->update();
+        p->setPen(st.foreground());
+        p->drawText(
+            QRectF(sample.right() + pt(kGapPt), r.top(), r.right() - sample.right(), r.height()),
+            Qt::AlignLeft | Qt::AlignVCenter, entry.label);
     }
+    p->restore();
+}
+
+void ChartFigure::fitAxisTitles()
+{
+    const QRectF plot = m_chart->plotArea();
+    bool changed = false;
+    for (const auto& [axis, title] : m_axisTitles) {
+        const bool horizontal = axis->orientation() == Qt::Horizontal;
+        const QString text = fittedTitle(title, QFontMetricsF(axis->titleFont()),
+                                         (horizontal ? plot.width() : plot.height()) - pt(4));
+        if (axis->titleText() != text) {
+            axis->setTitleText(text);
+            changed = true;
+        }
+    }
+    if (changed)
+        m_chart->layout()->activate();
 }
 
 void ChartFigure::setStableRange(QValueAxis* axis, double lo, double hi)
@@ -274,8 +351,24 @@ void ChartFigure::setStableRange(QValueAxis* axis, double lo, double hi)
 
 void ChartFigure::setAxisTitle(QValueAxis* axis, const QString& title)
 {
-    if (axis->titleText() != title)
-        axis->setTitleText(title);
+    for (auto& [a, t] : m_axisTitles)
+        if (a == axis) {
+            if (t == title)
+                return;
+            t = title;
+            fitAxisTitles();
+            return;
+        }
+    m_axisTitles.emplace_back(axis, title);
+    fitAxisTitles();
+}
+
+QString ChartFigure::axisTitle(const QValueAxis* axis) const
+{
+    for (const auto& [a, t] : m_axisTitles)
+        if (a == axis)
+            return t;
+    return {};
 }
 
 } // namespace trajecta::render

@@ -6,15 +6,20 @@
 // The base of the figures drawn with Qt Charts (throw plot, time plot, histogram): a QChart
 // in a QGraphicsScene the figure owns, so that no view is needed to paint it. The chart is
 // resized to the target and rendered 1:1, with fonts and pens sized in points at the
-// target's resolution, and coloured from the style's palette. The legend is an inset box
-// that each figure places where its curves leave room.
+// target's resolution, and coloured from the style's palette. The legend is a strip under
+// the plot, outside the data, that the figure draws itself: each entry with its series' own
+// pen (a dashed bound as a dashed line, a point as its marker), flowed into rows or set in
+// columns as wide as the figure allows (Qt's own legend is an inset box that covers the
+// curves of a narrow plot, and cannot wrap its entries where the figure needs them).
 
 #include "render/figure.h"
 
 #include <QChart>
 #include <QGraphicsScene>
 #include <QPen>
+#include <QStringList>
 
+#include <utility>
 #include <vector>
 
 class QAbstractSeries;
@@ -35,8 +40,11 @@ public:
     void setTitle(const QString& title);
     /// The plot area in figure coordinates.
     QRectF plotArea() const;
-    /// The legend's box in figure coordinates (empty when no entry is shown).
-    QRectF legendRect() const;
+    /// The legend's strip in figure coordinates: under the plot and its axis titles, inside
+    /// the figure (empty when no entry is shown).
+    QRectF legendRect() const { return m_legendRect; }
+    /// The legend's entries as drawn, in order (those whose series have points).
+    QStringList legendTexts() const;
     /// Figure pixel -> value in the units of `series`' axes (display units), and back.
     QPointF toValue(const QPointF& px, QAbstractSeries* series) const;
     QPointF toPosition(const QPointF& value, QAbstractSeries* series) const;
@@ -46,8 +54,11 @@ public:
     /// Shows at least [lo, hi] on `axis`, rounded out to 1-2-5 steps; keeps the range while
     /// the data stay inside and fill 60 % of it, so that a drag does not re-layout the chart.
     static void setStableRange(QValueAxis* axis, double lo, double hi);
-    /// Sets an axis title only when it changes (a change re-lays the chart out).
-    static void setAxisTitle(QValueAxis* axis, const QString& title);
+    /// Sets an axis title, broken onto two lines when it is longer than its axis (Qt Charts
+    /// would cut it with an ellipsis); the chart is re-laid out only when it changes.
+    void setAxisTitle(QValueAxis* axis, const QString& title);
+    /// The axis title as set (unbroken), empty for an axis without one.
+    QString axisTitle(const QValueAxis* axis) const;
 
 protected:
     /// How a series is stroked: a pen width role and a dash style, or a filled area.
@@ -60,10 +71,23 @@ protected:
     void addSeries(QAbstractSeries* series, const QColor& colour, Stroke stroke,
                    Qt::PenStyle pen = Qt::SolidLine, double markerPt = 7.0);
     void setMessage(const QString& text);
-    /// Legend entries follow the series that have points; call after the data changed.
+    /// One legend entry: the series whose pen it shows, and its label (a min/max pair of
+    /// bounds can share one entry, drawn with the pair's pen).
+    struct LegendEntry {
+        QAbstractSeries* series;
+        QString label;
+    };
+    /// The legend's entries, in order. Without a call, every named series is an entry.
+    void setLegendEntries(std::vector<LegendEntry> entries);
+    /// Entries in equal columns, centred (a histogram's marks and their values), rather than
+    /// flowed into rows from the left.
+    void setLegendInColumns(bool columns) { m_legendColumns = columns; }
+    /// Lays out the legend (entries whose series have points) and the axis titles anew;
+    /// call after the data changed.
     void updateLegend();
-    /// Where the legend of `size` goes inside `plot` (figure coordinates).
-    virtual QRectF legendGeometry(const QRectF& plot, const QSizeF& size) const;
+    /// Called with the plot area once the legend has its room, before the axis titles are
+    /// fitted: a figure thins its ticks here.
+    virtual void fitAxes(const QRectF& plot);
 
     void relayout() override;
     void draw(QPainter* p) override;
@@ -78,17 +102,27 @@ private:
     };
     void applyStyle();
     void styleSeries(const Styled& s);
-    void placeLegend();
-    QSizeF legendSize() const;
     /// The title on one line, or on two when one is wider than the figure (a German title
     /// is; Qt Charts would cut it with an ellipsis).
     void fitTitle();
+    /// The legend's rows, the chart's room for them, the axes, then the axis titles.
+    void layoutDecorations();
+    void layoutLegend();
+    void fitAxisTitles();
+    void drawLegend(QPainter* p) const;
+    std::vector<LegendEntry> shownEntries() const;
 
     QGraphicsScene m_scene;
     QChart* m_chart;
     std::vector<Styled> m_series;
     QString m_message;
     QString m_title;
+    std::vector<std::pair<QValueAxis*, QString>> m_axisTitles;
+    bool m_customLegend = false;
+    bool m_legendColumns = false;
+    std::vector<LegendEntry> m_legend;
+    QRectF m_legendRect;
+    std::vector<std::pair<LegendEntry, QRectF>> m_legendLayout; ///< shown entries and boxes
 };
 
 } // namespace trajecta::render

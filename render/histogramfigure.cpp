@@ -6,11 +6,7 @@
 #include "render/displayunits.h"
 
 #include <QAreaSeries>
-#include <QFontMetricsF>
-#include <QGraphicsLayout>
-#include <QLegend>
 #include <QLineSeries>
-#include <QPainter>
 #include <QValueAxis>
 
 #include <algorithm>
@@ -107,11 +103,13 @@ HistogramFigure::HistogramFigure(const FigureStyle& style)
         s->attachAxis(m_x);
         s->attachAxis(m_y);
     }
+    setLegendInColumns(true);
+    setLegendEntries({});
 }
 
 HistogramFigure::~HistogramFigure() = default;
 
-std::vector<HistogramFigure::KeyEntry> HistogramFigure::keyEntries() const
+std::vector<ChartFigure::LegendEntry> HistogramFigure::keyEntries() const
 {
     // Row by row in pairs (best and p50, p05 and p95, min and max) when two columns fit;
     // the values without their unit, which the axis title gives.
@@ -120,82 +118,14 @@ std::vector<HistogramFigure::KeyEntry> HistogramFigure::keyEntries() const
     auto number = [&](double si) {
         return QString::number(toDisplay(si, m_data.dimension, u, m_data.speedStyle), 'f', 2);
     };
-    std::vector<KeyEntry> out;
+    std::vector<LegendEntry> out;
     for (const char* name : order)
         for (const Marker& m : m_markers)
             if (qstrcmp(m.name, name) == 0 && m.series->count() > 0)
-                out.push_back({tr("%1 %2").arg(tr(m.name), number(m_data.*(m.value))), m.series});
+                out.push_back({m.series, tr("%1 %2").arg(tr(m.name), number(m_data.*(m.value)))});
     if (m_true->count() > 0 && m_data.trueValue)
-        out.push_back({tr("true %1").arg(number(*m_data.trueValue)), m_true});
+        out.push_back({m_true, tr("true %1").arg(number(*m_data.trueValue))});
     return out;
-}
-
-QStringList HistogramFigure::keyTexts() const
-{
-    QStringList out;
-    for (const KeyEntry& e : keyEntries())
-        out << e.text;
-    return out;
-}
-
-void HistogramFigure::relayout()
-{
-    ChartFigure::relayout();
-    const std::vector<KeyEntry> entries = keyEntries();
-    const QFontMetricsF fm(style().font(style().smallPt, unitsPerPoint()));
-    double widest = 0.0;
-    for (const KeyEntry& e : entries)
-        widest = std::max(widest, fm.horizontalAdvance(e.text));
-    m_keyCell = pt(14) + pt(3) + widest + pt(9);
-    const int n = static_cast<int>(entries.size());
-    m_keyColumns =
-        std::clamp(static_cast<int>((size().width() - pt(8)) / m_keyCell), 1, std::max(1, n));
-    const int rows = (n + m_keyColumns - 1) / m_keyColumns;
-    m_keyLine = fm.height() * 1.15;
-    m_keyHeight = rows > 0 ? rows * m_keyLine + pt(3) : 0.0;
-    // The chart gives up the key's room at its bottom, under the axis title.
-    QMargins margins = chart()->margins();
-    margins.setBottom(margins.bottom() + static_cast<int>(std::ceil(m_keyHeight)));
-    chart()->setMargins(margins);
-    chart()->layout()->activate();
-}
-
-QRectF HistogramFigure::keyRect() const
-{
-    if (m_keyHeight <= 0.0)
-        return {};
-    const double w = std::min(size().width(), m_keyColumns * m_keyCell);
-    return QRectF((size().width() - w) / 2.0, size().height() - m_keyHeight, w,
-                  m_keyHeight - pt(3));
-}
-
-void HistogramFigure::draw(QPainter* p)
-{
-    ChartFigure::draw(p);
-    drawKey(p);
-}
-
-void HistogramFigure::drawKey(QPainter* p) const
-{
-    const QRectF key = keyRect();
-    if (key.isEmpty())
-        return;
-    p->save();
-    p->setFont(style().font(style().smallPt, unitsPerPoint()));
-    const std::vector<KeyEntry> entries = keyEntries();
-    for (std::size_t k = 0; k < entries.size(); ++k) {
-        const int row = static_cast<int>(k) / m_keyColumns;
-        const int col = static_cast<int>(k) % m_keyColumns;
-        const double x = key.left() + col * m_keyCell, y = key.top() + row * m_keyLine;
-        const double mid = y + m_keyLine / 2.0;
-        // The mark's own pen: a dashed bound as a dashed sample.
-        p->setPen(entries[k].series->pen());
-        p->drawLine(QPointF(x, mid), QPointF(x + pt(14), mid));
-        p->setPen(style().foreground());
-        p->drawText(QRectF(x + pt(17), y, m_keyCell - pt(17), m_keyLine),
-                    Qt::AlignLeft | Qt::AlignVCenter, entries[k].text);
-    }
-    p->restore();
 }
 
 void HistogramFigure::setData(const HistogramFigureData& data, core::UnitSystem units)
@@ -251,9 +181,9 @@ void HistogramFigure::setData(const HistogramFigureData& data, core::UnitSystem 
     const double pad = 0.04 * (hi - lo);
     setStableRange(m_x, x(lo - pad), x(hi + pad));
     setStableRange(m_y, 0.0, top);
+    // The key under the chart; its size follows the values.
+    setLegendEntries(keyEntries());
     updateLegend();
-    // The key under the chart replaces the inset legend; its size follows the values.
-    chart()->legend()->setVisible(false);
     invalidate();
 }
 
@@ -261,6 +191,13 @@ double HistogramFigure::valueAt(const QPointF& px) const
 {
     const double v = toValue(px, m_bars).x();
     return fromDisplay(v, m_data.dimension, units(), m_data.speedStyle);
+}
+
+std::optional<Figure::ReferencePlace> HistogramFigure::referenceX(double value) const
+{
+    if (m_data.samples == 0)
+        return std::nullopt;
+    return ReferencePlace{toPixel(value, 0.0).x(), plotArea()};
 }
 
 QPointF HistogramFigure::toPixel(double value, double count) const

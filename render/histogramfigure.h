@@ -56,24 +56,19 @@ public:
     /// The bin under figure x, if any.
     std::optional<size_t> binAt(const QPointF& px) const;
     double preferredAspect() const override { return 0.6; }
+    /// Reference marks are values of the output (render/referencemark.h).
+    std::optional<ReferencePlace> referenceX(double value) const override;
     /// The key of the marks (best, p50, p05, p95, min, max, true value) in figure
-    /// coordinates: in columns under the axis title, outside the plot, so that it covers no
-    /// bar however narrow the figure (the report's three EDR panels side by side).
-    QRectF keyRect() const;
+    /// coordinates: the chart's legend strip in columns under the axis title, outside the
+    /// plot, so that it covers no bar however narrow the figure (the report's three EDR
+    /// panels side by side).
+    QRectF keyRect() const { return legendRect(); }
     /// The key's entries as drawn ("p05 20.48"), in order.
-    QStringList keyTexts() const;
-
-protected:
-    void relayout() override;
-    void draw(QPainter* p) override;
+    QStringList keyTexts() const { return legendTexts(); }
 
 private:
-    struct KeyEntry {
-        QString text;
-        QLineSeries* series;
-    };
-    std::vector<KeyEntry> keyEntries() const;
-    void drawKey(QPainter* p) const;
+    /// The key's entries for the current data: the marks' values without their unit.
+    std::vector<LegendEntry> keyEntries() const;
 
     struct Marker {
         QLineSeries* series;
@@ -88,10 +83,6 @@ private:
     std::vector<Marker> m_markers;
     QLineSeries* m_true;
     HistogramFigureData m_data;
-    int m_keyColumns = 1;
-    double m_keyCell = 0.0;   ///< width of one key column
-    double m_keyLine = 0.0;   ///< height of one key row
-    double m_keyHeight = 0.0; ///< the room reserved under the chart
 };
 
 } // namespace trajecta::render

@@ -10,9 +10,7 @@
 
 #include <QAreaSeries>
 #include <QFontMetricsF>
-#include <QGraphicsLayout>
 #include <QLineSeries>
-#include <QPainter>
 #include <QScatterSeries>
 #include <QValueAxis>
 
@@ -96,14 +94,15 @@ ThrowPlotFigure::ThrowPlotFigure(const FigureStyle& style)
         s->attachAxis(m_x);
         s->attachAxis(m_y);
     }
-    // The legend is a strip under the plot that the figure draws itself (drawLegend): an
-    // inset box covered a third of a narrow plot, and Qt's own legend cannot wrap its
-    // entries into rows where the figure puts it.
-    chart()->legend()->setVisible(false);
-    m_legend = {{m_hanBrach, m_hanBrach->name()},     {m_band, m_band->name()},
-                {m_current, m_current->name()},       {m_measured, m_measured->name()},
-                {m_solvedLine, m_solvedLine->name()}, {m_typeOne[0], tr("Wood min / max")},
-                {m_typeOne[1], m_typeOne[1]->name()}, {m_typeOne[3], tr("Searle min / max")}};
+    // A min/max pair of bounds shares one entry of the legend strip.
+    setLegendEntries({{m_hanBrach, m_hanBrach->name()},
+                      {m_band, m_band->name()},
+                      {m_current, m_current->name()},
+                      {m_measured, m_measured->name()},
+                      {m_solvedLine, m_solvedLine->name()},
+                      {m_typeOne[0], tr("Wood min / max")},
+                      {m_typeOne[1], m_typeOne[1]->name()},
+                      {m_typeOne[3], tr("Searle min / max")}});
 }
 
 ThrowPlotFigure::~ThrowPlotFigure() = default;
@@ -173,7 +172,7 @@ void ThrowPlotFigure::setData(const PedestrianFigureData& data, core::UnitSystem
                     yMax = std::max(yMax, pt.y());
             setRange(m_y, 0.0, yMax * 1.1);
         }
-        layoutLegendAndTicks();
+        updateLegend();
         return;
     }
     setMessage(QString());
@@ -197,7 +196,7 @@ void ThrowPlotFigure::setData(const PedestrianFigureData& data, core::UnitSystem
     fillTypeOne(data.inputs, vLo, vHi);
     yMax = std::max(yMax, fillMarks(data, vLo));
     setRange(m_y, 0.0, std::max(1.0, yMax * 1.1));
-    layoutLegendAndTicks();
+    updateLegend();
 }
 
 void ThrowPlotFigure::computeSolved(const PedestrianFigureData& data, double vMinModel)
@@ -304,14 +303,6 @@ double ThrowPlotFigure::fillMarks(const PedestrianFigureData& data, double vLo)
 }
 
 namespace {
-bool hasPoints(QAbstractSeries* s)
-{
-    if (auto* area = qobject_cast<QAreaSeries*>(s))
-        return area->upperSeries() && area->upperSeries()->count() > 0;
-    auto* xy = qobject_cast<QXYSeries*>(s);
-    return xy && xy->count() > 0;
-}
-
 /// The next 1-2-5 step above `step`.
 double coarserStep(double step)
 {
@@ -319,61 +310,10 @@ double coarserStep(double step)
     const double m = step / decade;
     return (m < 1.5 ? 2.0 : m < 3.5 ? 5.0 : 10.0) * decade;
 }
-
-// The legend's geometry in points: a line sample, the gap before its label, the space
-// between entries in a row, and the padding inside the box.
-constexpr double kSamplePt = 16.0, kGapPt = 3.0, kSpacingPt = 9.0, kPadPt = 3.0;
 } // namespace
 
-void ThrowPlotFigure::relayout()
+void ThrowPlotFigure::fitAxes(const QRectF& plot)
 {
-    ChartFigure::relayout();
-    layoutLegendAndTicks();
-}
-
-void ThrowPlotFigure::draw(QPainter* p)
-{
-    ChartFigure::draw(p);
-    drawLegend(p);
-}
-
-void ThrowPlotFigure::layoutLegendAndTicks()
-{
-    const FigureStyle& st = style();
-    const QFontMetricsF fm(st.font(st.smallPt, unitsPerPoint()));
-    const double rowHeight = fm.height() * 1.3, pad = pt(kPadPt), margin = pt(3);
-    const double width = size().width() - 2 * margin;
-    m_entryRects.assign(m_legend.size(), QRectF());
-    double x = pad, y = pad, widest = 0.0;
-    int rows = 0;
-    for (size_t i = 0; i < m_legend.size(); ++i) {
-        if (!hasPoints(m_legend[i].series))
-            continue;
-        const double w = pt(kSamplePt + kGapPt) + fm.horizontalAdvance(m_legend[i].label);
-        if (rows == 0) {
-            rows = 1;
-        } else if (x > pad && x + w > width - pad) { // a new row when this one is full
-            x = pad;
-            y += rowHeight;
-            ++rows;
-        }
-        m_entryRects[i] = QRectF(margin + x, y, w, rowHeight);
-        widest = std::max(widest, x + w + pad);
-        x += w + pt(kSpacingPt);
-    }
-    const double height = rows > 0 ? rows * rowHeight + 2 * pad : 0.0;
-    const double top = size().height() - margin - height;
-    for (QRectF& r : m_entryRects)
-        if (!r.isNull())
-            r.translate(0.0, top);
-    m_legendRect = rows > 0 ? QRectF(margin, top, std::min(width, widest), height) : QRectF();
-    // The chart keeps the strip free: the x axis and its title end above it.
-    const int m = int(pt(3));
-    const QMargins margins(m, m, m, m + (rows > 0 ? int(std::ceil(height + pt(2))) : 0));
-    if (chart()->margins() != margins)
-        chart()->setMargins(margins);
-    chart()->layout()->activate();
-    const QRectF plot = chart()->plotArea();
     fitTicks(m_x, plot.width(), true);
     fitTicks(m_y, plot.height(), false);
 }
@@ -422,52 +362,6 @@ void ThrowPlotFigure::fitTicks(QValueAxis* axis, double pixels, bool horizontal)
         axis->setTickAnchor(0.0);
     if (axis->tickType() != QValueAxis::TicksDynamic)
         axis->setTickType(QValueAxis::TicksDynamic);
-}
-
-void ThrowPlotFigure::drawLegend(QPainter* p) const
-{
-    if (m_legendRect.isEmpty())
-        return;
-    const FigureStyle& st = style();
-    p->save();
-    p->setRenderHint(QPainter::Antialiasing);
-    p->setPen(QPen(st.muted(), pt(st.thinPt * 0.8)));
-    p->setBrush(st.legendFill());
-    p->drawRect(m_legendRect);
-    p->setFont(st.font(st.smallPt, unitsPerPoint()));
-    for (size_t i = 0; i < m_legend.size(); ++i) {
-        const QRectF r = m_entryRects[i];
-        if (r.isNull())
-            continue;
-        // Each entry drawn as its series is: the pen with its dashes, the band's fill, the
-        // point's marker.
-        const QRectF sample(r.left(), r.top(), pt(kSamplePt), r.height());
-        const QPointF c = sample.center();
-        QAbstractSeries* s = m_legend[i].series;
-        if (auto* area = qobject_cast<QAreaSeries*>(s)) {
-            p->setPen(Qt::NoPen);
-            p->setBrush(area->brush());
-            p->drawRect(sample.adjusted(0.0, r.height() * 0.2, 0.0, -r.height() * 0.2));
-        } else if (auto* scatter = qobject_cast<QScatterSeries*>(s)) {
-            const double d = scatter->markerSize();
-            const QRectF mark(c.x() - d / 2, c.y() - d / 2, d, d);
-            p->setPen(QPen(scatter->borderColor(), pt(0.5)));
-            p->setBrush(scatter->color());
-            if (scatter->markerShape() == QScatterSeries::MarkerShapeRectangle)
-                p->drawRect(mark);
-            else
-                p->drawEllipse(mark);
-        } else if (auto* line = qobject_cast<QXYSeries*>(s)) {
-            p->setPen(line->pen());
-            p->setBrush(Qt::NoBrush);
-            p->drawLine(QPointF(sample.left(), c.y()), QPointF(sample.right(), c.y()));
-        }
-        p->setPen(st.foreground());
-        p->drawText(
-            QRectF(sample.right() + pt(kGapPt), r.top(), r.right() - sample.right(), r.height()),
-            Qt::AlignLeft | Qt::AlignVCenter, m_legend[i].label);
-    }
-    p->restore();
 }
 
 } // namespace trajecta::render

@@ -47,28 +47,15 @@ public:
     /// covers it.
     std::optional<double> hanBrachAt(double speed) const;
     double preferredAspect() const override { return 0.66; }
-    /// The legend's box in figure coordinates: a strip under the plot, outside the data
-    /// (empty when no entry is shown). Hides ChartFigure::legendRect (Qt's legend is unused).
-    QRectF legendRect() const { return m_legendRect; }
 
 protected:
-    void relayout() override;
-    void draw(QPainter* p) override;
+    /// Thins the axes' ticks until every tick label has room.
+    void fitAxes(const QRectF& plot) override;
 
 private:
-    /// One legend entry: the series whose pen it shows, and its label (a min/max pair of
-    /// bounds shares one entry, drawn with the pair's pen).
-    struct LegendEntry {
-        QAbstractSeries* series;
-        QString label;
-    };
-    /// Flows the shown entries into rows under the plot, reserves their height below the
-    /// axis, and thins the axes' ticks until every tick label has room.
-    void layoutLegendAndTicks();
     void fitTicks(QValueAxis* axis, double pixels, bool horizontal);
     /// ChartFigure::setStableRange for an axis whose ticks fitTicks may have thinned.
     void setRange(QValueAxis* axis, double lo, double hi);
-    void drawLegend(QPainter* p) const;
 
     void clearSeries();
     void computeSolved(const PedestrianFigureData& data, double vMinModel);
@@ -88,9 +75,6 @@ private:
     QLineSeries* m_solvedLine;
     std::vector<double> m_speed, m_sp; ///< the Han-Brach curve, SI
     double m_solved;
-    std::vector<LegendEntry> m_legend;
-    QRectF m_legendRect;
-    std::vector<QRectF> m_entryRects; ///< per entry of m_legend; empty rect: not shown
 };
 
 } // namespace trajecta::render

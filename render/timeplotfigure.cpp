@@ -71,14 +71,6 @@ QPointF TimePlotFigure::toPixel(double t, double distance) const
     return toPosition(QPointF(t, toDisplay(distance, L, units())), m_x);
 }
 
-QRectF TimePlotFigure::legendGeometry(const QRectF& plot, const QSizeF& size) const
-{
-    // Lower right, between the resting curves and the height trace near the axis.
-    return QRectF(
-        QPointF(plot.right() - size.width() - pt(4.5), plot.bottom() - size.height() - pt(10)),
-        size);
-}
-
 void TimePlotFigure::setData(const PedestrianFigureData& data, core::UnitSystem units)
 {
     setUnits(units);

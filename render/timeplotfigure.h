@@ -37,9 +37,6 @@ public:
     QPointF toPixel(double t, double distance) const;
     double preferredAspect() const override { return 0.62; }
 
-protected:
-    QRectF legendGeometry(const QRectF& plot, const QSizeF& size) const override;
-
 private:
     QValueAxis* m_t;
     QValueAxis* m_distance;

@@ -15,8 +15,9 @@
 #include "render/tornadofigure.h"
 #include "render/viridis.h"
 
-#include <QLegend>
 #include <QLineSeries>
+#include <QTextDocument>
+#include <QValueAxis>
 #include <QPainter>
 #include <QPicture>
 #include <QTest>
@@ -95,6 +96,8 @@ private slots:
     void mappingsInvert();
     void sceneZoomKeepsTheAnchorAndFitRestores();
     void impossibleCaseShowsWhy();
+    void chartLegendsLieUnderTheirPlots();
+    void longAxisTitlesBreakOntoTwoLines();
 };
 
 void TestFigures::viridisHasThePublishedValues()
@@ -317,8 +320,8 @@ void TestFigures::textAndLinesAreSizedInPoints()
     paintFigure(print, QSize(2000, 1250), 300.0);
     QCOMPARE(print.unitsPerPoint(), 300.0 / 72.0);
     const double expected = 300.0 / 96.0;
-    const double font = double(print.chart()->legend()->font().pixelSize()) /
-                        screen.chart()->legend()->font().pixelSize();
+    // The legend strip: the same rows of text in points, so its height grows likewise.
+    const double font = print.legendRect().height() / screen.legendRect().height();
     QVERIFY2(std::abs(font - expected) < 0.12 * expected, qPrintable(QString::number(font)));
     const auto* curve = [](const render::ThrowPlotFigure& f) {
         for (QAbstractSeries* s : f.chart()->series())
@@ -422,6 +425,80 @@ void TestFigures::impossibleCaseShowsWhy()
     // The message is drawn: the pictures are not blank.
     QVERIFY(testing::imageStats(paintFigure(scene, QSize(600, 300))).notBackground > 0.001);
     QVERIFY(testing::imageStats(paintFigure(throwPlot, QSize(600, 300))).colours > 10);
+}
+
+void TestFigures::chartLegendsLieUnderTheirPlots()
+{
+    // Every chart's legend is the one strip of ChartFigure: under the plot and its axis
+    // titles, inside the figure, at the narrowest the window gives a plot and at a wide
+    // size (the time plot's inset box covered its curves at 1366 px).
+    const render::PedestrianFigureData s8 = testing::s8Data();
+    render::ThrowPlotFigure throwPlot;
+    throwPlot.setData(s8, core::UnitSystem::Imperial);
+    render::TimePlotFigure timePlot;
+    timePlot.setData(s8, core::UnitSystem::Metric);
+    render::HistogramFigure histogram;
+    histogram.setData(testing::s8Histogram(), core::UnitSystem::Imperial);
+    const std::pair<const char*, render::ChartFigure*> figures[] = {
+        {"throw plot", &throwPlot}, {"time plot", &timePlot}, {"histogram", &histogram}};
+    for (const auto& [name, figure] : figures)
+        for (const QSize size : {QSize(240, 280), QSize(480, 300), QSize(1400, 900)}) {
+            paintFigure(*figure, size);
+            const QRectF legend = figure->legendRect(), plot = figure->plotArea();
+            const QString what = QStringLiteral("%1 at %2x%3: legend %4,%5 %6x%7, plot bottom %8")
+                                     .arg(QLatin1String(name))
+                                     .arg(size.width())
+                                     .arg(size.height())
+                                     .arg(legend.x())
+                                     .arg(legend.y())
+                                     .arg(legend.width())
+                                     .arg(legend.height())
+                                     .arg(plot.bottom());
+            QVERIFY2(!legend.isEmpty(), qPrintable(what));
+            QVERIFY2(legend.top() > plot.bottom(), qPrintable(what));
+            QVERIFY2(QRectF(QPointF(0, 0), QSizeF(size)).contains(legend), qPrintable(what));
+            QVERIFY2(!figure->legendTexts().isEmpty(), qPrintable(what));
+        }
+    // The time plot names each of its series once, in the order they were added.
+    QCOMPARE(timePlot.legendTexts(),
+             (QStringList{QStringLiteral("pedestrian x"), QStringLiteral("vehicle front"),
+                          QStringLiteral("measured"), QStringLiteral("CG height")}));
+    // A wide figure sets the throw plot's entries on fewer rows than a narrow one.
+    paintFigure(throwPlot, QSize(240, 280));
+    const double narrow = throwPlot.legendRect().height();
+    paintFigure(throwPlot, QSize(1400, 900));
+    QVERIFY(throwPlot.legendRect().height() < narrow);
+}
+
+void TestFigures::longAxisTitlesBreakOntoTwoLines()
+{
+    // A German axis title longer than its axis is broken at a space onto two lines, each
+    // as wide as the axis allows (Qt Charts would cut it: "Aufprallgeschwindigkeit v_c0 ...").
+    const render::PedestrianFigureData s8 = testing::s8Data();
+    render::ThrowPlotFigure figure;
+    figure.setData(s8, core::UnitSystem::Imperial);
+    auto* x = static_cast<QValueAxis*>(figure.chart()->axes(Qt::Horizontal).first());
+    const QString german = QStringLiteral("Aufprallgeschwindigkeit v_c0 (ft/s)");
+    figure.setAxisTitle(x, german);
+    QCOMPARE(figure.axisTitle(x), german);
+    for (const QSize size : {QSize(220, 260), QSize(240, 280)}) {
+        paintFigure(figure, size);
+        const QString shown = x->titleText();
+        QVERIFY2(shown.contains(QStringLiteral("<br>")), qPrintable(shown));
+        QTextDocument html;
+        html.setHtml(shown);
+        const QFontMetricsF fm(x->titleFont());
+        for (const QString& line : html.toPlainText().replace(QChar::LineSeparator, u'\n').split(u'\n')) {
+            QVERIFY2(fm.horizontalAdvance(line) <= figure.plotArea().width(),
+                     qPrintable(QStringLiteral("'%1' %2 px on a %3 px axis")
+                                    .arg(line)
+                                    .arg(fm.horizontalAdvance(line))
+                                    .arg(figure.plotArea().width())));
+        }
+    }
+    // Where it fits, it stays on one line.
+    paintFigure(figure, QSize(1400, 900));
+    QCOMPARE(x->titleText(), german.toHtmlEscaped());
 }
 
 QTEST_MAIN(TestFigures)

@@ -33,7 +33,6 @@
 #include <QHeaderView>
 #include <QImage>
 #include <QLabel>
-#include <QLegend>
 #include <QLineEdit>
 #include <QLineSeries>
 #include <QMenuBar>
@@ -297,8 +296,10 @@ void TestFinish::typeOneCurvesStayWhenTheModelFails()
                      line->name().contains(QStringLiteral("Searle"))))
             typeOnePoints += int(line->count());
     QVERIFY2(typeOnePoints > 0, "the Wood and Searle curves vanished");
-    // Each legend entry is drawn with its series' pen (dashed bounds told apart).
-    QCOMPARE(figure->chart()->legend()->markerShape(), QLegend::MarkerShapeFromSeries);
+    // ... and so do their legend entries, under the plot.
+    const QStringList legend = figure->legendTexts();
+    QVERIFY2(legend.contains(QStringLiteral("Wood min / max")), qPrintable(legend.join('|')));
+    QVERIFY(!legend.contains(QStringLiteral("Han-Brach")));
 }
 
 // 3 ---------------------------------------------------------------------------------------
