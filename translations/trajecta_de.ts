@@ -2122,8 +2122,24 @@
 <context>
     <name>trajecta::ui::EdrSection</name>
     <message>
-        <source>Figure %1. Vehicle %2 (%3) to scale in SAE axes (x forward, y right): outline and axles; plus: the CG; diamond and arrow: the impulse centroid and the direction of the estimated CG delta-V (PDOF); each recorder with its longitudinal axis as mounted and its zero box (dashed); solid line: the R0 line, where no correction exists; cross: the R0 point.</source>
-        <translation>Abbildung %1. Fahrzeug %2 (%3) maßstäblich in SAE-Achsen (x nach vorn, y nach rechts): Umriss und Achsen; Plus: der Schwerpunkt; Raute und Pfeil: der Stoßpunkt und die Richtung des geschätzten Schwerpunkt-Delta-V (PDOF); jeder Rekorder mit seiner Längsachse wie eingebaut und seiner Nullbox (gestrichelt); durchgezogene Linie: die R0-Linie, auf der keine Korrektur existiert; Kreuz: der R0-Punkt.</translation>
+        <source>Vehicle %1</source>
+        <translation>Fahrzeug %1</translation>
+    </message>
+    <message>
+        <source>vehicle %1</source>
+        <translation>Fahrzeug %1</translation>
+    </message>
+    <message>
+        <source>Vehicle %1, %2</source>
+        <translation>Fahrzeug %1, %2</translation>
+    </message>
+    <message>
+        <source>vehicle %1, %2</source>
+        <translation>Fahrzeug %1, %2</translation>
+    </message>
+    <message>
+        <source>Figure %1. %2 to scale in SAE axes (x forward, y right): outline and axles; plus: the CG; diamond and arrow: the impulse centroid and the direction of the estimated CG delta-V (PDOF); each recorder with its longitudinal axis as mounted and its zero box (dashed); solid line: the R0 line, where no correction exists; cross: the R0 point.</source>
+        <translation>Abbildung %1. %2 maßstäblich in SAE-Achsen (x nach vorn, y nach rechts): Umriss und Achsen; Plus: der Schwerpunkt; Raute und Pfeil: der Stoßpunkt und die Richtung des geschätzten Schwerpunkt-Delta-V (PDOF); jeder Rekorder mit seiner Längsachse wie eingebaut und seiner Nullbox (gestrichelt); durchgezogene Linie: die R0-Linie, auf der keine Korrektur existiert; Kreuz: der R0-Punkt.</translation>
     </message>
     <message>
         <source>All recorders</source>
@@ -2450,8 +2466,8 @@
     </message>
     <message>
         <location line="+5"/>
-        <source>Figure %1. |Δv_y^CG estimate| over candidate recorder positions on vehicle %2 (%3), for the CG delta-V corrected from recorder %4 at the impulse centroid, recorded through the threshold-offset model; grey: no estimate. Solid line: R0 line (no correction exists); cross: R0 point; dotted lines: zero corridors; dashed box: zero box; diamond and arrow: impulse centroid and the direction of the CG delta-V; plus: the CG; dots: the case&apos;s recorders.</source>
-        <translation>Abbildung %1. |Δv_y^CG-Schätzung| über möglichen Rekorderpositionen an Fahrzeug %2 (%3), für das von Rekorder %4 korrigierte Schwerpunkt-Delta-V am Stoßpunkt, aufgezeichnet über das Schwellen-Offset-Modell; grau: keine Schätzung. Durchgezogene Linie: R0-Linie (keine Korrektur möglich); Kreuz: R0-Punkt; gepunktete Linien: Nullkorridore; gestrichelter Kasten: Nullbox; Raute und Pfeil: Stoßpunkt und Richtung des Schwerpunkt-Delta-V; Plus: der Schwerpunkt; Punkte: die Rekorder des Falls.</translation>
+        <source>Figure %1. |Δv_y^CG estimate| over candidate recorder positions on %2, for the CG delta-V corrected from recorder %3 at the impulse centroid, recorded through the threshold-offset model; grey: no estimate. Solid line: R0 line (no correction exists); cross: R0 point; dotted lines: zero corridors; dashed box: zero box; diamond and arrow: impulse centroid and the direction of the CG delta-V; plus: the CG; dots: the case&apos;s recorders.</source>
+        <translation>Abbildung %1. |Δv_y^CG-Schätzung| über möglichen Rekorderpositionen an %2, für das von Rekorder %3 korrigierte Schwerpunkt-Delta-V am Stoßpunkt, aufgezeichnet über das Schwellen-Offset-Modell; grau: keine Schätzung. Durchgezogene Linie: R0-Linie (keine Korrektur möglich); Kreuz: R0-Punkt; gepunktete Linien: Nullkorridore; gestrichelter Kasten: Nullbox; Raute und Pfeil: Stoßpunkt und Richtung des Schwerpunkt-Delta-V; Plus: der Schwerpunkt; Punkte: die Rekorder des Falls.</translation>
     </message>
     <message>
         <location line="+17"/>

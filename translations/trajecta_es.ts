@@ -2122,8 +2122,24 @@
 <context>
     <name>trajecta::ui::EdrSection</name>
     <message>
-        <source>Figure %1. Vehicle %2 (%3) to scale in SAE axes (x forward, y right): outline and axles; plus: the CG; diamond and arrow: the impulse centroid and the direction of the estimated CG delta-V (PDOF); each recorder with its longitudinal axis as mounted and its zero box (dashed); solid line: the R0 line, where no correction exists; cross: the R0 point.</source>
-        <translation>Figura %1. Vehículo %2 (%3) a escala en ejes SAE (x hacia delante, y a la derecha): contorno y ejes; más: el CG; rombo y flecha: el centroide del impulso y la dirección del delta-V estimado en el CG (PDOF); cada registrador con su eje longitudinal tal como está montado y su caja cero (a trazos); línea continua: la línea R0, donde no existe corrección; cruz: el punto R0.</translation>
+        <source>Vehicle %1</source>
+        <translation>Vehículo %1</translation>
+    </message>
+    <message>
+        <source>vehicle %1</source>
+        <translation>vehículo %1</translation>
+    </message>
+    <message>
+        <source>Vehicle %1, %2</source>
+        <translation>Vehículo %1, %2</translation>
+    </message>
+    <message>
+        <source>vehicle %1, %2</source>
+        <translation>vehículo %1, %2</translation>
+    </message>
+    <message>
+        <source>Figure %1. %2 to scale in SAE axes (x forward, y right): outline and axles; plus: the CG; diamond and arrow: the impulse centroid and the direction of the estimated CG delta-V (PDOF); each recorder with its longitudinal axis as mounted and its zero box (dashed); solid line: the R0 line, where no correction exists; cross: the R0 point.</source>
+        <translation>Figura %1. %2 a escala en ejes SAE (x hacia delante, y a la derecha): contorno y ejes; más: el CG; rombo y flecha: el centroide del impulso y la dirección del delta-V estimado en el CG (PDOF); cada registrador con su eje longitudinal tal como está montado y su caja cero (a trazos); línea continua: la línea R0, donde no existe corrección; cruz: el punto R0.</translation>
     </message>
     <message>
         <source>All recorders</source>
@@ -2450,8 +2466,8 @@
     </message>
     <message>
         <location filename="../ui/report/edrsection.cpp" line="397"/>
-        <source>Figure %1. |Δv_y^CG estimate| over candidate recorder positions on vehicle %2 (%3), for the CG delta-V corrected from recorder %4 at the impulse centroid, recorded through the threshold-offset model; grey: no estimate. Solid line: R0 line (no correction exists); cross: R0 point; dotted lines: zero corridors; dashed box: zero box; diamond and arrow: impulse centroid and the direction of the CG delta-V; plus: the CG; dots: the case&apos;s recorders.</source>
-        <translation>Figura %1. |Estimación de Δv_y^CG| sobre las posiciones candidatas del registrador en el vehículo %2 (%3), para el delta-V del CG corregido desde el registrador %4 en el centroide del impulso, registrado mediante el modelo de umbral y desplazamiento; gris: sin estimación. Línea continua: línea R0 (no existe corrección); cruz: punto R0; líneas de puntos: corredores cero; caja discontinua: caja cero; rombo y flecha: centroide del impulso y dirección del delta-V del CG; más: el CG; puntos: los registradores del caso.</translation>
+        <source>Figure %1. |Δv_y^CG estimate| over candidate recorder positions on %2, for the CG delta-V corrected from recorder %3 at the impulse centroid, recorded through the threshold-offset model; grey: no estimate. Solid line: R0 line (no correction exists); cross: R0 point; dotted lines: zero corridors; dashed box: zero box; diamond and arrow: impulse centroid and the direction of the CG delta-V; plus: the CG; dots: the case&apos;s recorders.</source>
+        <translation>Figura %1. |Estimación de Δv_y^CG| sobre las posiciones candidatas del registrador en el %2, para el delta-V del CG corregido desde el registrador %3 en el centroide del impulso, registrado mediante el modelo de umbral y desplazamiento; gris: sin estimación. Línea continua: línea R0 (no existe corrección); cruz: punto R0; líneas de puntos: corredores cero; caja discontinua: caja cero; rombo y flecha: centroide del impulso y dirección del delta-V del CG; más: el CG; puntos: los registradores del caso.</translation>
     </message>
     <message>
         <location filename="../ui/report/edrsection.cpp" line="414"/>

@@ -173,6 +173,14 @@ void EdrSection::diagnosticList(ReportLayout& l, const core::Diagnostics& d) con
         l.list(warnings, false, ReportLayout::warningColour());
 }
 
+QString EdrSection::vehicleLabel(int vehicle, bool sentenceStart) const
+{
+    const std::string& name = m_case.vehicles[static_cast<std::size_t>(vehicle - 1)].name;
+    if (name.empty())
+        return sentenceStart ? tr("Vehicle %1").arg(vehicle) : tr("vehicle %1").arg(vehicle);
+    return (sentenceStart ? tr("Vehicle %1, %2") : tr("vehicle %1, %2")).arg(vehicle).arg(qs(name));
+}
+
 QString EdrSection::speed(double si) const
 {
     return T::quantity(si, Dimension::Speed, m_units, core::SpeedStyle::Road);
@@ -422,16 +430,14 @@ void EdrSection::maps(ReportLayout& l) const
         }
         l.figure(m.figure,
                  tr("Figure %1. |\u0394v_y^CG estimate| over candidate recorder positions on "
-                    "vehicle %2 (%3), for the CG delta-V corrected from recorder %4 at the "
+                    "%2, for the CG delta-V corrected from recorder %3 at the "
                     "impulse centroid, recorded through the threshold-offset model; grey: no "
                     "estimate. Solid line: R0 line (no correction exists); cross: R0 point; "
                     "dotted lines: zero corridors; dashed box: zero box; diamond and arrow: "
                     "impulse centroid and the direction of the CG delta-V; plus: the CG; dots: "
                     "the case's recorders.")
                      .arg(l.nextFigureNumber())
-                     .arg(m.vehicle)
-                     .arg(qs(m_case.vehicles[m.vehicle - 1].name))
-                     .arg(qs(m.recorder)));
+                     .arg(vehicleLabel(m.vehicle, false), qs(m.recorder)));
     }
 }
 
@@ -439,14 +445,13 @@ void EdrSection::diagrams(ReportLayout& l) const
 {
     for (const auto& [v, figure] : m_diagrams)
         l.figure(figure,
-                 tr("Figure %1. Vehicle %2 (%3) to scale in SAE axes (x forward, y right): "
+                 tr("Figure %1. %2 to scale in SAE axes (x forward, y right): "
                     "outline and axles; plus: the CG; diamond and arrow: the impulse centroid "
                     "and the direction of the estimated CG delta-V (PDOF); each recorder with "
                     "its longitudinal axis as mounted and its zero box (dashed); solid line: "
                     "the R0 line, where no correction exists; cross: the R0 point.")
                      .arg(l.nextFigureNumber())
-                     .arg(v)
-                     .arg(qs(m_case.vehicles[v - 1].name)),
+                     .arg(vehicleLabel(v, true)),
                  0.8);
 }
 

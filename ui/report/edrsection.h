@@ -62,6 +62,8 @@ private:
     /// "best (p05 – p95)" of one output, the Monte Carlo's range when it ran.
     QString withRange(double best, const core::EdrRecorderAnalysis& r, core::EdrOutput o) const;
 
+    /// "Vehicle 1, <name>", or "Vehicle 2" when it has no name ("vehicle ..." mid-sentence).
+    QString vehicleLabel(int vehicle, bool sentenceStart) const;
     QString speed(double si) const;
     QString length(double si) const;
     QString angle(double si) const;
