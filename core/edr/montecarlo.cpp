@@ -870,11 +870,12 @@ struct RankSearch {
     std::size_t rank = 0, count = 0;
     bool done = false;
     EdrMonteCarloResult* owner = nullptr; // where the first search pass stores the histograms
-    [[gnu::always_inline]] bool holds(const double* v) const
+    /// True when v lies in the bins inside the outermost one (the caller checked that).
+    [[gnu::always_inline]] bool holdsInner(const double* v) const
     {
         const double x = v[column];
-        for (const auto& [binning, bin] : chain)
-            if (binning(x) != bin)
+        for (std::size_t k = 1; k < chain.size(); ++k)
+            if (chain[k].first(x) != chain[k].second)
                 return false;
         return true;
     }
@@ -1049,13 +1050,29 @@ bool searchPasses(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned
                 scratch[i].counts.assign(kRefineBins, 0);
         // Progress: pass 1 was the first half, each search pass half of what is left.
         const double share = 0.5 * std::pow(0.5, pass);
+        // Every search's outermost bins are its output's pilot bins (countingPass): a
+        // sample's pilot bin is found once per output, and a search looks further only
+        // when the sample lies in its outermost bin (few do).
+        std::array<bool, kEdrOutputCount> pilotNeeded{};
+        std::array<Binning, kEdrOutputCount> pilot{};
+        std::vector<int> column(m);
+        std::vector<std::size_t> outer(m);
+        for (std::size_t i = 0; i < m; ++i) {
+            column[i] = open[i]->column;
+            outer[i] = open[i]->chain.front().second;
+            pilotNeeded[column[i]] = true;
+            pilot[column[i]] = open[i]->chain.front().first;
+        }
         const auto work = [&](unsigned t, std::size_t chunk, std::size_t b, std::size_t e) {
             SearchScratch* own = &scratch[t * m];
             auto sink = [&](const double* v) {
                 if (pass == 0)
                     histograms.add(t, v);
+                std::size_t bin[kEdrOutputCount];
+                for (int j = 0; j < kEdrOutputCount; ++j)
+                    bin[j] = pilotNeeded[j] ? pilot[j](v[j]) : 0;
                 for (std::size_t i = 0; i < m; ++i) {
-                    if (!open[i]->holds(v))
+                    if (bin[column[i]] != outer[i] || !open[i]->holdsInner(v))
                         continue;
                     const double x = v[open[i]->column];
                     if (gather[i]) {
