@@ -272,10 +272,66 @@ void VehicleDiagramFigure::drawImpulse(QPainter* p) const
         QPolygonF{c + QPointF(0, -r), c + QPointF(r, 0), c + QPointF(0, r), c + QPointF(-r, 0)});
 }
 
+std::vector<QRectF> VehicleDiagramFigure::recorderNameRects() const
+{
+    const FigureStyle& st = style();
+    const QFontMetricsF fm(st.font(st.smallPt, unitsPerPoint()));
+    // What a name must not cover: every recorder's mark and axes, and the names placed so far.
+    std::vector<QRectF> taken;
+    for (const auto& r : m_data.recorders) {
+        const QPointF at = toPixel(r.position);
+        const QPointF ax(std::cos(r.yaw), std::sin(r.yaw));
+        const QPointF lat = QPointF(-ax.y(), ax.x()) * (r.mirrored ? -1.0 : 1.0);
+        const double s = pt(5.5);
+        taken.push_back(QRectF(at.x() - s, at.y() - s, 2 * s, 2 * s));
+        taken.push_back(QRectF(at, at + ax * pt(16)).normalized().adjusted(-pt(2.5), -pt(2.5),
+                                                                            pt(2.5), pt(2.5)));
+        taken.push_back(QRectF(at, at + lat * pt(9)).normalized().adjusted(-pt(1), -pt(1), pt(1),
+                                                                           pt(1)));
+    }
+    const auto overlap = [&](const QRectF& box) {
+        double area = 0;
+        for (const QRectF& t : taken) {
+            const QRectF i = box.intersected(t);
+            area += i.width() * i.height();
+        }
+        return area;
+    };
+    std::vector<QRectF> out;
+    for (size_t k = 0; k < m_data.recorders.size(); ++k) {
+        const auto& r = m_data.recorders[k];
+        const QPointF at = toPixel(r.position);
+        // Above, below, right or left of its mark, where the name covers the least (the first
+        // of equals in that order; neighbours such as A and B in a trunk then take turns).
+        // Sideways the gap clears the lateral axis (9 pt long).
+        const double w = fm.horizontalAdvance(QString::fromStdString(r.name)), h = fm.height();
+        const double gap = pt(7), side = pt(11);
+        const QRectF boxes[] = {
+            QRectF(at.x() - w / 2, at.y() - gap - h, w, h), // above
+            QRectF(at.x() - w / 2, at.y() + gap, w, h),     // below
+            QRectF(at.x() + side, at.y() - h / 2, w, h),    // right
+            QRectF(at.x() - side - w, at.y() - h / 2, w, h)}; // left
+        QRectF chosen = boxes[k % 2];
+        double best = -1;
+        for (const QRectF& b : boxes) {
+            const double o = overlap(b);
+            if (best < 0 || o < best - 1e-9) {
+                best = o;
+                chosen = b;
+            }
+        }
+        taken.push_back(chosen);
+        out.push_back(chosen);
+    }
+    return out;
+}
+
 void VehicleDiagramFigure::drawRecorders(QPainter* p) const
 {
     const FigureStyle& st = style();
     p->setFont(st.font(st.smallPt, unitsPerPoint()));
+    const QFontMetricsF fm(p->font());
+    const std::vector<QRectF> names = recorderNameRects();
     for (size_t k = 0; k < m_data.recorders.size(); ++k) {
         const auto& r = m_data.recorders[k];
         const QPointF at = toPixel(r.position);
@@ -294,10 +350,9 @@ void VehicleDiagramFigure::drawRecorders(QPainter* p) const
         p->setPen(QPen(selected ? st.foreground() : colour, pt(selected ? 1.6 : 1.0)));
         p->setBrush(r.inZeroBox ? st.background() : colour);
         p->drawRect(QRectF(at.x() - s, at.y() - s, 2 * s, 2 * s));
-        // Neighbours (A and B in a trunk) take turns above and below their mark.
-        const QPointF textAt = at + QPointF(-pt(4), k % 2 == 0 ? -pt(8) : pt(15));
         QPainterPath text;
-        text.addText(textAt, p->font(), QString::fromStdString(r.name));
+        text.addText(names[k].topLeft() + QPointF(0, fm.ascent()), p->font(),
+                     QString::fromStdString(r.name));
         p->setPen(QPen(st.background(), pt(2.2)));
         p->setBrush(Qt::NoBrush);
         p->drawPath(text);

@@ -75,6 +75,9 @@ public:
     /// The drawn extent (m) and its rectangle in figure pixels.
     QRectF plotRect() const { return m_plot; }
     double preferredAspect() const override;
+    /// Where each recorder's name is drawn (figure pixels, in recorder order): beside its mark
+    /// where it covers the least of the marks, axes and names placed before it.
+    std::vector<QRectF> recorderNameRects() const;
 
 protected:
     void relayout() override;

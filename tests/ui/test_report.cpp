@@ -1034,6 +1034,27 @@ void TestReport::edrFiguresAreTheWorkspaces()
         QCOMPARE(d.recorders.size(), desktop.recorders.size());
         QCOMPARE(d.pdof->x, desktop.pdof->x);
         QCOMPARE(d.r0Point.has_value(), desktop.r0Point.has_value());
+        // Each recorder's name is legible: it covers no other name, and no recorder's mark or
+        // its axis arrow (EDR A's name once sat on its own arrow, and A's and B's
+        // in the trunk on each other).
+        const trajecta::render::VehicleDiagramFigure& fig = *diagrams[i].second;
+        const std::vector<QRectF> names = fig.recorderNameRects();
+        QCOMPARE(names.size(), d.recorders.size());
+        for (std::size_t m = 0; m < names.size(); ++m) {
+            for (std::size_t n = m + 1; n < names.size(); ++n)
+                QVERIFY2(!names[m].intersects(names[n]),
+                         qPrintable(QStringLiteral("%1 / %2")
+                                        .arg(QString::fromStdString(d.recorders[m].name),
+                                             QString::fromStdString(d.recorders[n].name))));
+            for (const trajecta::render::VehicleDiagramData::Recorder& r : d.recorders) {
+                const QPointF at = fig.toPixel(r.position);
+                const QPointF ax = QPointF(std::cos(r.yaw), std::sin(r.yaw)) * fig.unitsPerPoint();
+                for (double along : {0.0, 4.0, 8.0, 12.0, 16.0}) // points along the arrow
+                    QVERIFY2(!names[m].contains(at + ax * along),
+                             qPrintable(QString::fromStdString(d.recorders[m].name + " on " +
+                                                               r.name)));
+            }
+        }
     }
     QCOMPARE(drawn, a.recorders.size());
     // The summary chart: each recorder's |dv^CG| and its Monte Carlo's 5-95 % and min-max.
