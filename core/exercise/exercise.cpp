@@ -87,15 +87,6 @@ std::vector<std::string> recorderNames(const Case& c)
     return names;
 }
 
-/// The dimension and speed style of an EDR result.
-void edrDimension(ExerciseAsk& a)
-{
-    a.style = SpeedStyle::Road;
-    a.dimension = a.name == "pdof"        ? Dimension::Angle
-                  : a.name == "pulse_end" ? Dimension::Time
-                                          : Dimension::Speed;
-}
-
 /// The `edr` ask: a result of a named recorder, optionally a Monte Carlo percentile.
 bool readEdrAsk(JsonReader& r, const json& obj, const std::string& ptr, const Case& c,
                 ExerciseAsk& a)
@@ -112,7 +103,6 @@ bool readEdrAsk(JsonReader& r, const json& obj, const std::string& ptr, const Ca
     a.kind = ExerciseAsk::Kind::Edr;
     a.name = *result;
     a.recorder = *recorder;
-    edrDimension(a);
     if (obj.contains("percentile")) {
         auto p = oneOf(r, obj, ptr, "percentile", "percentile", kPercentiles);
         if (!p)
@@ -151,24 +141,17 @@ bool readPedestrianAsk(JsonReader& r, const json& obj, const std::string& ptr, c
         for (const auto& i : pedestrianInputInfo())
             inputs.emplace_back(i.name);
         name = oneOf(r, obj, ptr, kind, "input", inputs);
-        if (name) {
-            a.kind = ExerciseAsk::Kind::Input;
-            a.dimension = findPedestrianInput(*name)->dimension;
-        }
+        a.kind = ExerciseAsk::Kind::Input;
     } else if (kind == "output") {
         std::vector<std::string> outputs;
         for (const auto& o : pedestrianOutputInfo())
             if (!(o.vehicle && pc.impact == ImpactType::RiderVault))
                 outputs.emplace_back(o.name);
         name = oneOf(r, obj, ptr, kind, "output", outputs);
-        if (name) {
-            a.kind = ExerciseAsk::Kind::Output;
-            a.dimension = findPedestrianOutput(*name)->dimension;
-        }
+        a.kind = ExerciseAsk::Kind::Output;
     } else if (kind == "type_one") {
         name = oneOf(r, obj, ptr, kind, "Type I formula", typeOneKeys());
         a.kind = ExerciseAsk::Kind::TypeOne;
-        a.dimension = Dimension::Speed;
     } else if (kind == "skid") {
         name = oneOf(r, obj, ptr, kind, "skid result", {"speed"});
         if (name && !pc.skid) {
@@ -176,14 +159,9 @@ bool readPedestrianAsk(JsonReader& r, const json& obj, const std::string& ptr, c
             return false;
         }
         a.kind = ExerciseAsk::Kind::Skid;
-        a.dimension = Dimension::Speed;
     } else {
         name = oneOf(r, obj, ptr, kind, "percentile", kPercentiles);
         a.kind = ExerciseAsk::Kind::Uncertainty;
-        // The Monte Carlo's quantity: the solve's unknown, else the throw distance.
-        const PedestrianInputInfo* unknown =
-            pc.solve ? findPedestrianInput(pc.solve->unknown) : nullptr;
-        a.dimension = unknown ? unknown->dimension : Dimension::Length;
     }
     if (!name)
         return false;
@@ -215,6 +193,7 @@ std::optional<ExerciseAsk> readAsk(JsonReader& r, const json& obj, const std::st
                                         : readPedestrianAsk(r, obj, ptr, c, kinds[0], a);
     if (!good)
         return std::nullopt;
+    setExerciseAskDimension(c, a);
     return a;
 }
 
@@ -315,6 +294,9 @@ std::optional<ExerciseTask> readTask(JsonReader& r, const json& obj, const std::
                       "\"; expected letters, digits, '_', '-' or '.' (at most 64), such as "
                       "\"speed\"");
     auto question = r.string(obj, ptr, "question", true);
+    if (question && question->empty())
+        r.problem(childPointer(ptr, "question"),
+                  "empty; expected the question as the student reads it");
     std::optional<ExerciseAsk> ask;
     if (obj.contains("ask"))
         ask = readAsk(r, obj.at("ask"), childPointer(ptr, "ask"), c);
@@ -400,6 +382,10 @@ ExerciseSpec readSpec(JsonReader& r, const json& obj, const Case& c)
     if (auto stripped = r.boolean(obj, ptr, "stripped"))
         s.stripped = *stripped;
     s.brief = r.string(obj, ptr, "brief", true).value_or("");
+    if (obj.contains("brief") && obj.at("brief").is_string() && s.brief.empty())
+        r.problem(childPointer(ptr, "brief"),
+                  "empty; expected what happened, what the student must find and where the "
+                  "data come from");
     s.topic = oneOf(r, obj, ptr, "topic", "topic", exerciseTopics()).value_or("");
     s.level = oneOf(r, obj, ptr, "level", "level", exerciseLevels()).value_or("");
     readHidden(r, obj, ptr, c, s);
@@ -474,6 +460,39 @@ const std::vector<std::string>& exerciseLevels()
 {
     static const std::vector<std::string> levels{"introductory", "intermediate", "advanced"};
     return levels;
+}
+
+void setExerciseAskDimension(const Case& c, ExerciseAsk& a)
+{
+    a.style = SpeedStyle::Kinematic;
+    a.dimension = Dimension::Speed;
+    switch (a.kind) {
+    case ExerciseAsk::Kind::Input:
+        if (const PedestrianInputInfo* info = findPedestrianInput(a.name))
+            a.dimension = info->dimension;
+        break;
+    case ExerciseAsk::Kind::Output:
+        if (const PedestrianOutputInfo* info = findPedestrianOutput(a.name))
+            a.dimension = info->dimension;
+        break;
+    case ExerciseAsk::Kind::TypeOne:
+    case ExerciseAsk::Kind::Skid:
+        break;
+    case ExerciseAsk::Kind::Uncertainty: {
+        // The Monte Carlo's quantity: the solve's unknown, else the throw distance.
+        const PedestrianInputInfo* unknown = c.pedestrian && c.pedestrian->solve
+                                                 ? findPedestrianInput(c.pedestrian->solve->unknown)
+                                                 : nullptr;
+        a.dimension = unknown ? unknown->dimension : Dimension::Length;
+        break;
+    }
+    case ExerciseAsk::Kind::Edr:
+        a.style = SpeedStyle::Road;
+        a.dimension = a.name == "pdof"        ? Dimension::Angle
+                      : a.name == "pulse_end" ? Dimension::Time
+                                              : Dimension::Speed;
+        break;
+    }
 }
 
 std::string ExerciseAsk::describe() const

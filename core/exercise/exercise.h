@@ -57,6 +57,11 @@ struct ExerciseAsk {
     std::string describe() const;
 };
 
+/// Sets the dimension and speed style of `a` (kind and name set) as readExercise does for
+/// case `c`: an input's or output's own, speed for Type I and skid, the solve's unknown's
+/// (else length) for uncertainty; angle for an EDR pdof, time for pulse_end, else speed.
+void setExerciseAskDimension(const Case& c, ExerciseAsk& a);
+
 /// How far an answer may lie from the expected one.
 struct ExerciseTolerance {
     bool relative = false;
