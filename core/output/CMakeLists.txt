@@ -9,8 +9,6 @@ trajecta_core_library(trajecta_output
   diagnostictext.h diagnostictext.cpp
   pedestrianjson.h pedestrianjson.cpp
   pedestrianreconstruction.h pedestrianreconstruction.cpp
-  pedestrianrun.h pedestrianrun.cpp
-  edrrun.h
   edrjson.h edrjson.cpp
   edrmapcsv.h edrmapcsv.cpp
   caserunner.h caserunner.cpp)
