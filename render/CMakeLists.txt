@@ -19,6 +19,7 @@ add_library(trajecta_render STATIC
   chartfigure.h chartfigure.cpp
   pedestrianfiguredata.h pedestrianfiguredata.cpp
   scenefigure.h scenefigure.cpp
+  evidencescenefigure.h evidencescenefigure.cpp
   throwplotfigure.h throwplotfigure.cpp
   timeplotfigure.h timeplotfigure.cpp
   tornadofigure.h tornadofigure.cpp

@@ -115,6 +115,11 @@ if(TRAJECTA_BUILD_GUI)
   # Student mode: Help > Training Gallery, the task panel, no hidden value in any widget.
   trajecta_add_test(test_training SOURCES exercise/test_training.cpp exercise/secretsearch.h
     LIBS Trajecta::Ui nlohmann_json::nlohmann_json)
+  # Trainer mode: File > Save as Exercise, then grade and strip what it wrote.
+  trajecta_add_test(test_saveexercise SOURCES ui/test_saveexercise.cpp exercise/secretsearch.h
+    LIBS Trajecta::Ui nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_saveexercise PRIVATE TRAJECTA_CLI_PATH="$<TARGET_FILE:trajecta-cli>")
+  add_dependencies(test_saveexercise trajecta-cli)
 endif()
 # The Debian packages (cpack, lintian, the unpacked programs); label `package`.
 add_subdirectory(packaging)

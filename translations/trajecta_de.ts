@@ -3037,6 +3037,10 @@
 <context>
     <name>trajecta::ui::MainWindow</name>
     <message>
+        <source>Save as Exer&amp;cise…</source>
+        <translation>Als Übun&amp;g speichern…</translation>
+    </message>
+    <message>
         <location filename="../ui/mainwindow.cpp" line="+149"/>
         <source>Ready</source>
         <translation>Bereit</translation>
@@ -5385,6 +5389,312 @@ Der Impulssatz ergibt ein Fahrzeug-Delta-V von %1; mit dem aufgezeichneten Delta
     <message>
         <source>Could not create the folder %1 for the bundled example.</source>
         <translation>Der Ordner %1 für das mitgelieferte Beispiel konnte nicht angelegt werden.</translation>
+    </message>
+</context>
+<context>
+    <name>trajecta::ui::ExerciseTaskEditor</name>
+    <message>
+        <source>Task id:</source>
+        <translation>Aufgaben-ID:</translation>
+    </message>
+    <message>
+        <source>The question as the student reads it</source>
+        <translation>Die Frage, wie sie der Lernende liest</translation>
+    </message>
+    <message>
+        <source>Question:</source>
+        <translation>Frage:</translation>
+    </message>
+    <message>
+        <source>Input (the fit&apos;s or solve&apos;s value)</source>
+        <translation>Eingabe (Wert der Anpassung oder Lösung)</translation>
+    </message>
+    <message>
+        <source>Pedestrian output</source>
+        <translation>Fußgänger-Ergebnis</translation>
+    </message>
+    <message>
+        <source>Type I speed</source>
+        <translation>Typ-I-Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Speed at the start of the skid</source>
+        <translation>Geschwindigkeit zu Beginn der Bremsspur</translation>
+    </message>
+    <message>
+        <source>Uncertainty percentile</source>
+        <translation>Perzentil der Unsicherheit</translation>
+    </message>
+    <message>
+        <source>EDR recorder result</source>
+        <translation>Ergebnis eines EDR</translation>
+    </message>
+    <message>
+        <source>best estimate</source>
+        <translation>beste Schätzung</translation>
+    </message>
+    <message>
+        <source>Quantity asked:</source>
+        <translation>Gefragte Größe:</translation>
+    </message>
+    <message>
+        <source>Recorder:</source>
+        <translation>Rekorder:</translation>
+    </message>
+    <message>
+        <source>Answer unit:</source>
+        <translation>Einheit der Antwort:</translation>
+    </message>
+    <message>
+        <source>relative (%)</source>
+        <translation>relativ (%)</translation>
+    </message>
+    <message>
+        <source>absolute</source>
+        <translation>absolut</translation>
+    </message>
+    <message>
+        <source>Tolerance:</source>
+        <translation>Toleranz:</translation>
+    </message>
+    <message>
+        <source>One hint a line, shown one at a time</source>
+        <translation>Ein Hinweis je Zeile, einzeln gezeigt</translation>
+    </message>
+    <message>
+        <source>Hints:</source>
+        <translation>Hinweise:</translation>
+    </message>
+    <message>
+        <source>Shown after the answer: why it is what it is, and why it differs from the truth</source>
+        <translation>Nach der Antwort gezeigt: warum sie so ist und warum sie vom wahren Wert abweicht</translation>
+    </message>
+    <message>
+        <source>Explanation:</source>
+        <translation>Erklärung:</translation>
+    </message>
+    <message>
+        <source>Measured truth</source>
+        <translation>Gemessener wahrer Wert</translation>
+    </message>
+    <message>
+        <source>Value:</source>
+        <translation>Wert:</translation>
+    </message>
+    <message>
+        <source>Where it was measured and published</source>
+        <translation>Wo er gemessen und veröffentlicht wurde</translation>
+    </message>
+    <message>
+        <source>Source:</source>
+        <translation>Quelle:</translation>
+    </message>
+    <message>
+        <source>speed</source>
+        <translation>Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>CG delta-V, x (dv_cg_x)</source>
+        <translation>Delta-V am SP, x (dv_cg_x)</translation>
+    </message>
+    <message>
+        <source>CG delta-V, y (dv_cg_y)</source>
+        <translation>Delta-V am SP, y (dv_cg_y)</translation>
+    </message>
+    <message>
+        <source>CG delta-V magnitude (dv_cg)</source>
+        <translation>Betrag des Delta-V am SP (dv_cg)</translation>
+    </message>
+    <message>
+        <source>PDOF (pdof)</source>
+        <translation>PDOF (pdof)</translation>
+    </message>
+    <message>
+        <source>closing speed (closing_speed)</source>
+        <translation>Annäherungsgeschwindigkeit (closing_speed)</translation>
+    </message>
+    <message>
+        <source>end of the pulse (pulse_end)</source>
+        <translation>Ende des Pulses (pulse_end)</translation>
+    </message>
+</context>
+<context>
+    <name>trajecta::ui::SaveExerciseDialog</name>
+    <message>
+        <source>(plain number)</source>
+        <translation>(reine Zahl)</translation>
+    </message>
+    <message>
+        <source>Save as Exercise</source>
+        <translation>Als Übung speichern</translation>
+    </message>
+    <message>
+        <source>(untitled: Edit &gt; Case Details)</source>
+        <translation>(ohne Titel: Bearbeiten &gt; Falldetails)</translation>
+    </message>
+    <message>
+        <source>Title:</source>
+        <translation>Titel:</translation>
+    </message>
+    <message>
+        <source>What happened, what the student must find, and where the data come from. Keep measured speeds out of it.</source>
+        <translation>Was geschah, was der Lernende finden soll und woher die Daten stammen. Ohne gemessene Geschwindigkeiten.</translation>
+    </message>
+    <message>
+        <source>Brief:</source>
+        <translation>Aufgabenstellung:</translation>
+    </message>
+    <message>
+        <source>The student&apos;s copy keeps the case&apos;s notes as written: take the measured values and the answers out of them.</source>
+        <translation>Die Kopie für Lernende übernimmt die Notizen des Falls unverändert: entfernen Sie daraus Messwerte und Antworten.</translation>
+    </message>
+    <message>
+        <source>Notes:</source>
+        <translation>Notizen:</translation>
+    </message>
+    <message>
+        <source>Topic:</source>
+        <translation>Thema:</translation>
+    </message>
+    <message>
+        <source>introductory</source>
+        <translation>Einstieg</translation>
+    </message>
+    <message>
+        <source>intermediate</source>
+        <translation>Fortgeschritten</translation>
+    </message>
+    <message>
+        <source>advanced</source>
+        <translation>Experte</translation>
+    </message>
+    <message>
+        <source>Level:</source>
+        <translation>Stufe:</translation>
+    </message>
+    <message>
+        <source> (the solve&apos;s unknown)</source>
+        <translation> (Unbekannte der Lösung)</translation>
+    </message>
+    <message>
+        <source> (free in the fit)</source>
+        <translation> (frei in der Anpassung)</translation>
+    </message>
+    <message>
+        <source>Each hidden input must be the solve&apos;s unknown or free in the fit.</source>
+        <translation>Jede verborgene Eingabe muss die Unbekannte der Lösung oder frei in der Anpassung sein.</translation>
+    </message>
+    <message>
+        <source>Hidden inputs:</source>
+        <translation>Verborgene Eingaben:</translation>
+    </message>
+    <message>
+        <source>Add Task</source>
+        <translation>Aufgabe hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove Task</source>
+        <translation>Aufgabe entfernen</translation>
+    </message>
+    <message>
+        <source>Tasks:</source>
+        <translation>Aufgaben:</translation>
+    </message>
+    <message>
+        <source>Add a task: what the student must find.</source>
+        <translation>Fügen Sie eine Aufgabe hinzu: was der Lernende finden soll.</translation>
+    </message>
+    <message>
+        <source>Also write the student&apos;s copy (NAME.student.trajecta.json)</source>
+        <translation>Auch die Kopie für Lernende schreiben (NAME.student.trajecta.json)</translation>
+    </message>
+    <message>
+        <source>Leave the solve and fit to the student</source>
+        <translation>Lösung und Anpassung dem Lernenden überlassen</translation>
+    </message>
+    <message>
+        <source>Brief</source>
+        <translation>Aufgabenstellung</translation>
+    </message>
+    <message>
+        <source>Topic</source>
+        <translation>Thema</translation>
+    </message>
+    <message>
+        <source>Level</source>
+        <translation>Stufe</translation>
+    </message>
+    <message>
+        <source>Hidden input %1</source>
+        <translation>Verborgene Eingabe %1</translation>
+    </message>
+    <message>
+        <source>Hidden inputs</source>
+        <translation>Verborgene Eingaben</translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation>Aufgaben</translation>
+    </message>
+    <message>
+        <source>Task %1 (%2)</source>
+        <translation>Aufgabe %1 (%2)</translation>
+    </message>
+    <message>
+        <source>id</source>
+        <translation>ID</translation>
+    </message>
+    <message>
+        <source>question</source>
+        <translation>Frage</translation>
+    </message>
+    <message>
+        <source>quantity asked</source>
+        <translation>gefragte Größe</translation>
+    </message>
+    <message>
+        <source>answer unit</source>
+        <translation>Einheit der Antwort</translation>
+    </message>
+    <message>
+        <source>tolerance</source>
+        <translation>Toleranz</translation>
+    </message>
+    <message>
+        <source>hints</source>
+        <translation>Hinweise</translation>
+    </message>
+    <message>
+        <source>explanation</source>
+        <translation>Erklärung</translation>
+    </message>
+    <message>
+        <source>truth&apos;s source</source>
+        <translation>Quelle des wahren Werts</translation>
+    </message>
+    <message>
+        <source>measured truth</source>
+        <translation>gemessener wahrer Wert</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Could not save %1: %2</source>
+        <translation>%1 konnte nicht gespeichert werden: %2</translation>
+    </message>
+    <message>
+        <source>Trajecta cases (*.trajecta.json)</source>
+        <translation>Trajecta-Fälle (*.trajecta.json)</translation>
+    </message>
+    <message>
+        <source>This is a student&apos;s copy: it holds no hidden values. Open the trainer&apos;s copy or a case to make an exercise of it.</source>
+        <translation>Dies ist eine Kopie für Lernende: sie enthält keine verborgenen Werte. Öffnen Sie die Kopie des Trainers oder einen Fall, um daraus eine Übung zu machen.</translation>
     </message>
 </context>
 </TS>

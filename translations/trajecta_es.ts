@@ -3037,6 +3037,10 @@
 <context>
     <name>trajecta::ui::MainWindow</name>
     <message>
+        <source>Save as Exer&amp;cise…</source>
+        <translation>Guardar como ejercici&amp;o…</translation>
+    </message>
+    <message>
         <location filename="../ui/mainwindow.cpp" line="149"/>
         <source>Ready</source>
         <translation>Listo</translation>
@@ -5385,6 +5389,312 @@ La cantidad de movimiento da un delta-V del vehículo de %1; compárelo con el d
     <message>
         <source>Could not create the folder %1 for the bundled example.</source>
         <translation>No se pudo crear la carpeta %1 para el ejemplo incluido.</translation>
+    </message>
+</context>
+<context>
+    <name>trajecta::ui::ExerciseTaskEditor</name>
+    <message>
+        <source>Task id:</source>
+        <translation>Id. de la tarea:</translation>
+    </message>
+    <message>
+        <source>The question as the student reads it</source>
+        <translation>La pregunta tal como la lee el alumno</translation>
+    </message>
+    <message>
+        <source>Question:</source>
+        <translation>Pregunta:</translation>
+    </message>
+    <message>
+        <source>Input (the fit&apos;s or solve&apos;s value)</source>
+        <translation>Entrada (valor del ajuste o de la solución)</translation>
+    </message>
+    <message>
+        <source>Pedestrian output</source>
+        <translation>Resultado del peatón</translation>
+    </message>
+    <message>
+        <source>Type I speed</source>
+        <translation>Velocidad de tipo I</translation>
+    </message>
+    <message>
+        <source>Speed at the start of the skid</source>
+        <translation>Velocidad al inicio del derrape</translation>
+    </message>
+    <message>
+        <source>Uncertainty percentile</source>
+        <translation>Percentil de la incertidumbre</translation>
+    </message>
+    <message>
+        <source>EDR recorder result</source>
+        <translation>Resultado de un EDR</translation>
+    </message>
+    <message>
+        <source>best estimate</source>
+        <translation>mejor estimación</translation>
+    </message>
+    <message>
+        <source>Quantity asked:</source>
+        <translation>Magnitud pedida:</translation>
+    </message>
+    <message>
+        <source>Recorder:</source>
+        <translation>Registrador:</translation>
+    </message>
+    <message>
+        <source>Answer unit:</source>
+        <translation>Unidad de la respuesta:</translation>
+    </message>
+    <message>
+        <source>relative (%)</source>
+        <translation>relativa (%)</translation>
+    </message>
+    <message>
+        <source>absolute</source>
+        <translation>absoluta</translation>
+    </message>
+    <message>
+        <source>Tolerance:</source>
+        <translation>Tolerancia:</translation>
+    </message>
+    <message>
+        <source>One hint a line, shown one at a time</source>
+        <translation>Una pista por línea, mostradas de una en una</translation>
+    </message>
+    <message>
+        <source>Hints:</source>
+        <translation>Pistas:</translation>
+    </message>
+    <message>
+        <source>Shown after the answer: why it is what it is, and why it differs from the truth</source>
+        <translation>Se muestra tras la respuesta: por qué es así y por qué difiere del valor real</translation>
+    </message>
+    <message>
+        <source>Explanation:</source>
+        <translation>Explicación:</translation>
+    </message>
+    <message>
+        <source>Measured truth</source>
+        <translation>Valor real medido</translation>
+    </message>
+    <message>
+        <source>Value:</source>
+        <translation>Valor:</translation>
+    </message>
+    <message>
+        <source>Where it was measured and published</source>
+        <translation>Dónde se midió y publicó</translation>
+    </message>
+    <message>
+        <source>Source:</source>
+        <translation>Fuente:</translation>
+    </message>
+    <message>
+        <source>speed</source>
+        <translation>velocidad</translation>
+    </message>
+    <message>
+        <source>CG delta-V, x (dv_cg_x)</source>
+        <translation>Delta-V en el CG, x (dv_cg_x)</translation>
+    </message>
+    <message>
+        <source>CG delta-V, y (dv_cg_y)</source>
+        <translation>Delta-V en el CG, y (dv_cg_y)</translation>
+    </message>
+    <message>
+        <source>CG delta-V magnitude (dv_cg)</source>
+        <translation>Módulo del delta-V en el CG (dv_cg)</translation>
+    </message>
+    <message>
+        <source>PDOF (pdof)</source>
+        <translation>PDOF (pdof)</translation>
+    </message>
+    <message>
+        <source>closing speed (closing_speed)</source>
+        <translation>velocidad de aproximación (closing_speed)</translation>
+    </message>
+    <message>
+        <source>end of the pulse (pulse_end)</source>
+        <translation>fin del pulso (pulse_end)</translation>
+    </message>
+</context>
+<context>
+    <name>trajecta::ui::SaveExerciseDialog</name>
+    <message>
+        <source>(plain number)</source>
+        <translation>(número sin unidad)</translation>
+    </message>
+    <message>
+        <source>Save as Exercise</source>
+        <translation>Guardar como ejercicio</translation>
+    </message>
+    <message>
+        <source>(untitled: Edit &gt; Case Details)</source>
+        <translation>(sin título: Editar &gt; Detalles del caso)</translation>
+    </message>
+    <message>
+        <source>Title:</source>
+        <translation>Título:</translation>
+    </message>
+    <message>
+        <source>What happened, what the student must find, and where the data come from. Keep measured speeds out of it.</source>
+        <translation>Qué ocurrió, qué debe hallar el alumno y de dónde proceden los datos. Sin velocidades medidas.</translation>
+    </message>
+    <message>
+        <source>Brief:</source>
+        <translation>Enunciado:</translation>
+    </message>
+    <message>
+        <source>The student&apos;s copy keeps the case&apos;s notes as written: take the measured values and the answers out of them.</source>
+        <translation>La copia del alumno conserva las notas del caso tal cual: quite de ellas los valores medidos y las respuestas.</translation>
+    </message>
+    <message>
+        <source>Notes:</source>
+        <translation>Notas:</translation>
+    </message>
+    <message>
+        <source>Topic:</source>
+        <translation>Tema:</translation>
+    </message>
+    <message>
+        <source>introductory</source>
+        <translation>inicial</translation>
+    </message>
+    <message>
+        <source>intermediate</source>
+        <translation>intermedio</translation>
+    </message>
+    <message>
+        <source>advanced</source>
+        <translation>avanzado</translation>
+    </message>
+    <message>
+        <source>Level:</source>
+        <translation>Nivel:</translation>
+    </message>
+    <message>
+        <source> (the solve&apos;s unknown)</source>
+        <translation> (incógnita de la solución)</translation>
+    </message>
+    <message>
+        <source> (free in the fit)</source>
+        <translation> (libre en el ajuste)</translation>
+    </message>
+    <message>
+        <source>Each hidden input must be the solve&apos;s unknown or free in the fit.</source>
+        <translation>Cada entrada oculta debe ser la incógnita de la solución o estar libre en el ajuste.</translation>
+    </message>
+    <message>
+        <source>Hidden inputs:</source>
+        <translation>Entradas ocultas:</translation>
+    </message>
+    <message>
+        <source>Add Task</source>
+        <translation>Añadir tarea</translation>
+    </message>
+    <message>
+        <source>Remove Task</source>
+        <translation>Quitar tarea</translation>
+    </message>
+    <message>
+        <source>Tasks:</source>
+        <translation>Tareas:</translation>
+    </message>
+    <message>
+        <source>Add a task: what the student must find.</source>
+        <translation>Añada una tarea: qué debe hallar el alumno.</translation>
+    </message>
+    <message>
+        <source>Also write the student&apos;s copy (NAME.student.trajecta.json)</source>
+        <translation>Escribir también la copia del alumno (NAME.student.trajecta.json)</translation>
+    </message>
+    <message>
+        <source>Leave the solve and fit to the student</source>
+        <translation>Dejar la solución y el ajuste al alumno</translation>
+    </message>
+    <message>
+        <source>Brief</source>
+        <translation>Enunciado</translation>
+    </message>
+    <message>
+        <source>Topic</source>
+        <translation>Tema</translation>
+    </message>
+    <message>
+        <source>Level</source>
+        <translation>Nivel</translation>
+    </message>
+    <message>
+        <source>Hidden input %1</source>
+        <translation>Entrada oculta %1</translation>
+    </message>
+    <message>
+        <source>Hidden inputs</source>
+        <translation>Entradas ocultas</translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation>Tareas</translation>
+    </message>
+    <message>
+        <source>Task %1 (%2)</source>
+        <translation>Tarea %1 (%2)</translation>
+    </message>
+    <message>
+        <source>id</source>
+        <translation>id.</translation>
+    </message>
+    <message>
+        <source>question</source>
+        <translation>pregunta</translation>
+    </message>
+    <message>
+        <source>quantity asked</source>
+        <translation>magnitud pedida</translation>
+    </message>
+    <message>
+        <source>answer unit</source>
+        <translation>unidad de la respuesta</translation>
+    </message>
+    <message>
+        <source>tolerance</source>
+        <translation>tolerancia</translation>
+    </message>
+    <message>
+        <source>hints</source>
+        <translation>pistas</translation>
+    </message>
+    <message>
+        <source>explanation</source>
+        <translation>explicación</translation>
+    </message>
+    <message>
+        <source>truth&apos;s source</source>
+        <translation>fuente del valor real</translation>
+    </message>
+    <message>
+        <source>measured truth</source>
+        <translation>valor real medido</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Could not save %1: %2</source>
+        <translation>No se pudo guardar %1: %2</translation>
+    </message>
+    <message>
+        <source>Trajecta cases (*.trajecta.json)</source>
+        <translation>Casos de Trajecta (*.trajecta.json)</translation>
+    </message>
+    <message>
+        <source>This is a student&apos;s copy: it holds no hidden values. Open the trainer&apos;s copy or a case to make an exercise of it.</source>
+        <translation>Es una copia del alumno: no contiene valores ocultos. Abra la copia del formador o un caso para hacer de él un ejercicio.</translation>
     </message>
 </context>
 </TS>

@@ -137,10 +137,11 @@ target_link_libraries(trajecta_ui PUBLIC trajecta_ui_i18n)
 # exercises of resources/exercises/, embedded (docs/exercises.md).
 add_library(trajecta_ui_training STATIC
   training/taskpanel.h training/taskpanel.cpp
-  training/traininggallery.h training/traininggallery.cpp)
+  training/traininggallery.h training/traininggallery.cpp
+  training/saveexercisedialog.h training/saveexercisedialog.cpp)
 target_include_directories(trajecta_ui_training PUBLIC ${TRAJECTA_UI_INCLUDE_DIR})
 target_link_libraries(trajecta_ui_training
-  PUBLIC trajecta_ui_document trajecta_exercise Qt6::Widgets)
+  PUBLIC trajecta_ui_document trajecta_exercise Trajecta::Render Qt6::Widgets)
 file(GLOB TRAJECTA_EXERCISE_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/resources/exercises/*")
 qt_add_resources(trajecta_ui_training "exercises"
   PREFIX "/exercises"

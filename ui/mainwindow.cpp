@@ -20,6 +20,7 @@
 #include "panels/solvepanel.h"
 #include "report/reportwriter.h"
 #include "settings/settingsdialog.h"
+#include "training/saveexercisedialog.h"
 #include "training/traininggallery.h"
 #include "views/sceneview.h"
 
@@ -267,6 +268,7 @@ void MainWindow::createActions()
     file->addSeparator();
     file->addAction(saveAct);
     file->addAction(saveAsAct);
+    file->addAction(tr("Save as Exer&cise\u2026"), this, [this] { saveAsExercise(this, m_doc); });
     file->addAction(m_revert);
     file->addSeparator();
     file->addAction(exportAct);

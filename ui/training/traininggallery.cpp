@@ -4,6 +4,8 @@
 #include "training/traininggallery.h"
 
 #include "document/casedocument.h"
+#include "render/evidencescenefigure.h"
+#include "render/vehiclediagramfigure.h"
 #include "training/taskpanel.h"
 
 #include <QDialogButtonBox>
@@ -14,6 +16,7 @@
 #include <QListWidget>
 #include <QMainWindow>
 #include <QMessageBox>
+#include <QPainter>
 #include <QTemporaryDir>
 #include <QVBoxLayout>
 
@@ -58,6 +61,43 @@ std::vector<core::Exercise> bundledExercises(QString* error)
     return exercises;
 }
 
+ExerciseThumbnail exerciseThumbnail(const core::Exercise& exercise, const QSize& size,
+                                    const render::FigureStyle& style)
+{
+    ExerciseThumbnail t;
+    t.source = core::stripExercise(exercise).c;
+    t.image = QImage(size, QImage::Format_ARGB32_Premultiplied);
+    t.image.fill(style.background());
+    QPainter p(&t.image);
+    const QRectF target(QPointF(0, 0), QSizeF(size));
+    if (t.source.pedestrian) {
+        render::PedestrianFigureData data;
+        data.type = t.source.pedestrian->impact;
+        data.measured = t.source.pedestrian->measured;
+        render::EvidenceSceneFigure figure(style);
+        figure.setData(data, t.source.units);
+        figure.paint(&p, target);
+        t.texts = figure.texts();
+    } else if (t.source.edr) {
+        core::EdrAnalysisOptions options;
+        options.monteCarlo = false;
+        const core::EdrAnalysis analysis = core::analyseEdr(*t.source.edr, options);
+        const auto& recorders = t.source.edr->recorders;
+        const int vehicle = recorders.empty() || recorders.front().recorder.vehicle != 2 ? 0 : 1;
+        render::VehicleDiagramData data =
+            render::VehicleDiagramData::fromAnalysis(*t.source.edr, analysis, vehicle);
+        data.pdof.reset();
+        data.r0Point.reset();
+        render::VehicleDiagramFigure figure(style);
+        figure.setData(data, t.source.units);
+        figure.paint(&p, target);
+        t.texts << QString::fromStdString(data.vehicleName);
+        for (const auto& r : data.recorders)
+            t.texts << QString::fromStdString(r.name);
+    }
+    return t;
+}
+
 TrainingGallery::TrainingGallery(std::vector<core::Exercise> exercises, QWidget* parent)
     : QDialog(parent), m_exercises(std::move(exercises))
 {
@@ -72,6 +112,9 @@ TrainingGallery::TrainingGallery(std::vector<core::Exercise> exercises, QWidget*
     m_cards = new QListWidget;
     m_cards->setSpacing(6);
     m_cards->setWordWrap(true);
+    const QSize thumb(200, 100);
+    m_cards->setIconSize(thumb);
+    const render::FigureStyle style = render::FigureStyle::screen(palette(), font());
     for (std::size_t i = 0; i < m_exercises.size(); ++i) {
         const core::ExerciseSpec& s = m_exercises[i].spec;
         auto* item =
@@ -79,6 +122,8 @@ TrainingGallery::TrainingGallery(std::vector<core::Exercise> exercises, QWidget*
                                     .arg(QString::fromStdString(s.title),
                                          QString::fromStdString(s.topic), levelText(s.level)));
         item->setData(Qt::UserRole, static_cast<int>(i));
+        item->setIcon(
+            QIcon(QPixmap::fromImage(exerciseThumbnail(m_exercises[i], thumb, style).image)));
         item->setToolTip(QString::fromStdString(s.brief));
         m_cards->addItem(item);
     }

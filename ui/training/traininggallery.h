@@ -4,14 +4,20 @@
 #pragma once
 
 // Help > Training Gallery: the bundled exercises (resources/exercises/, embedded) as cards
-// with title, topic and level. Opening one starts student mode: the document gets the case
-// as the student works it (the student's copy: the hidden inputs removed, so that no widget,
-// plot or report can show them; its solve and fit are the student's to run) and a task
-// panel is docked in the window.
+// with title, topic, level and a thumbnail drawn by the figure layer from the student's
+// copy (the measured evidence of a pedestrian case, the vehicle diagram of an EDR one).
+// Opening one starts student mode: the document gets the case as the student works it (the
+// student's copy: the hidden inputs removed, so that no widget, plot or report can show
+// them; its solve and fit are the student's to run) and a task panel is docked in the
+// window.
 
 #include "exercise/exercise.h"
 
+#include "render/figurestyle.h"
+
 #include <QDialog>
+#include <QImage>
+#include <QStringList>
 
 #include <vector>
 
@@ -25,6 +31,22 @@ class CaseDocument;
 /// The bundled exercises, read from the program's resources; `error` lists the files that
 /// could not be read (none in a good build).
 std::vector<core::Exercise> bundledExercises(QString* error = nullptr);
+
+/// A card's picture and what it was drawn from.
+struct ExerciseThumbnail {
+    QImage image;
+    /// The case drawn: the student's copy (core::stripExercise), never the trainer's.
+    core::Case source;
+    /// The texts the picture shows (measured values, recorder names).
+    QStringList texts;
+};
+
+/// The thumbnail of `exercise` at `size` pixels: for a pedestrian case the scene's measured
+/// evidence (render::EvidenceSceneFigure: no model input, no model output), for an EDR case
+/// the diagram of the first vehicle with a recorder, without the PDOF arrow and the R0
+/// point (results of the correction an exercise may ask for).
+ExerciseThumbnail exerciseThumbnail(const core::Exercise& exercise, const QSize& size,
+                                    const render::FigureStyle& style);
 
 /// The gallery's cards.
 class TrainingGallery : public QDialog {
