@@ -21,6 +21,9 @@
 #include <string>
 #include <thread>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -586,12 +589,31 @@ struct ColumnSink {
             out[j][w] = v[j];
         ++w;
     }
-    // A whole block of accepted samples, its outputs as columns.
+    // A whole block of accepted samples, its outputs as columns. With SSE2 the stores
+    // bypass the cache (the columns, 40 MB at 10^6 samples, are read back only after
+    // every chunk is done): no read of each line before it is written, and the chain's
+    // working set stays in the cache. finish() orders them before the columns are read.
     void block(const double (&v)[kEdrOutputCount][kEdrBlock], std::size_t n)
     {
-        for (int j = 0; j < kEdrOutputCount; ++j)
-            std::copy(v[j], v[j] + n, out[j] + w);
+        for (int j = 0; j < kEdrOutputCount; ++j) {
+            double* dst = out[j] + w;
+            std::size_t i = 0;
+#if defined(__SSE2__)
+            if (reinterpret_cast<std::uintptr_t>(dst) % 16 != 0)
+                dst[i++] = v[j][0];
+            for (; i + 2 <= n; i += 2)
+                _mm_stream_pd(dst + i, _mm_loadu_pd(v[j] + i));
+#endif
+            for (; i < n; ++i)
+                dst[i] = v[j][i];
+        }
         w += n;
+    }
+    void finish() const
+    {
+#if defined(__SSE2__)
+        _mm_sfence();
+#endif
     }
 };
 
@@ -1214,6 +1236,7 @@ EdrMonteCarloResult EdrMonteCarlo::run(const EdrMonteCarloInput& in,
                                   ColumnSink sink{out, b};
                                   tallies[chunk] =
                                       runChunk(kernel, settings.seed, chunk, b, e, sink);
+                                  sink.finish();
                               });
     const auto range = addTallies(result, tallies);
     compact(tallies, out);
