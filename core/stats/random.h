@@ -92,20 +92,30 @@ public:
             refill();
         return m_buf[m_pos++];
     }
-    /// The next n uniforms into `out`: the same numbers as n calls of uniform(), copied a
-    /// buffer at a time.
+    /// The next n uniforms into `out`: the same numbers as n calls of uniform(). The rest
+    /// of the buffer is copied; then, the buffer being used up (lane 0 comes next), whole
+    /// groups of four go straight from the lanes into `out`, and the last few through a
+    /// new buffer.
     void fill(double* out, std::size_t n)
     {
-        while (n > 0) {
-            if (m_pos == kBuffer)
-                refill();
-            const std::size_t take = n < kBuffer - m_pos ? n : kBuffer - m_pos;
-            for (std::size_t i = 0; i < take; ++i)
-                out[i] = m_buf[m_pos + i];
-            m_pos += take;
-            out += take;
-            n -= take;
-        }
+        const std::size_t rest = n < kBuffer - m_pos ? n : kBuffer - m_pos;
+        for (std::size_t i = 0; i < rest; ++i)
+            out[i] = m_buf[m_pos + i];
+        m_pos += rest;
+        out += rest;
+        n -= rest;
+        if (n == 0)
+            return;
+        const std::size_t direct = n / kLanes * kLanes;
+        xoshiroFillLanes(m_g, out, direct, m_avx2);
+        out += direct;
+        n -= direct;
+        if (n == 0)
+            return;
+        refill();
+        for (std::size_t i = 0; i < n; ++i)
+            out[i] = m_buf[i];
+        m_pos = n;
     }
     /// Uniform on [lo, hi) (lo + (hi - lo) u).
     [[gnu::always_inline]] double uniform(double lo, double hi)

@@ -142,10 +142,20 @@ void TestStats::seedingRule()
     std::vector<double> filled(100000);
     filled[0] = byFill.uniform(); // fill() then starts inside a buffer
     byFill.fill(filled.data() + 1, filled.size() - 1);
+    // fill() in pieces that start and end anywhere in a buffer and in a group of four.
+    RandomStream pieces(seed, chunk);
+    std::vector<double> byPieces(filled.size());
+    for (std::size_t at = 0, k = 0; at < byPieces.size(); ++k) {
+        const std::size_t sizes[] = {1, 7, 300, 3, 1000, 2, 255, 4, 513};
+        const std::size_t n = std::min(sizes[k % 9], byPieces.size() - at);
+        pieces.fill(byPieces.data() + at, n);
+        at += n;
+    }
     for (std::size_t i = 0; i < filled.size(); ++i) {
         const double want = lanes[i % 4].next();
         QCOMPARE(r.uniform(), want);
         QCOMPARE(filled[i], want);
+        QCOMPARE(byPieces[i], want);
     }
     // Both versions of the lanes' loop (scalar, and AVX2 where the processor has it) give
     // the same bits as the lanes one by one.
