@@ -2001,7 +2001,7 @@
     <message>
         <location line="+34"/>
         <source>not run</source>
-        <translation>nicht ausgeführt</translation>
+        <translation>offen</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2036,7 +2036,7 @@
     <message>
         <location line="+1"/>
         <source>(delta-V given)</source>
-        <translation>(Delta-V vorgegeben)</translation>
+        <translation>(nur Δv)</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2086,7 +2086,7 @@
     <message>
         <location line="+5"/>
         <source>Closing speed</source>
-        <translation>Annäherungsgeschwindigkeit</translation>
+        <translation>Annäherungs­geschwindigkeit</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -2101,7 +2101,7 @@
     <message>
         <location line="+2"/>
         <source>Closing speed, 5-95 %</source>
-        <translation>Annäherungsgeschwindigkeit, 5–95 %</translation>
+        <translation>Annäherungs­geschwindigkeit, 5–95 %</translation>
     </message>
     <message>
         <location line="+25"/>
@@ -2636,7 +2636,7 @@
     <message>
         <location line="-3"/>
         <source>Profile range</source>
-        <translation>Profilbereich</translation>
+        <translation>Profil­bereich</translation>
     </message>
     <message>
         <location line="+0"/>

@@ -9,6 +9,9 @@
 #include "document/casedocument.h"
 #include "document/diagnostictext.h"
 #include "document/unitformat.h"
+#include "edr/edrresultspanel.h"
+#include "edr/edrworkspace.h"
+#include "i18n/i18n.h"
 #include "mainwindow.h"
 #include "panels/fitpanel.h"
 #include "panels/parameterpanel.h"
@@ -39,7 +42,9 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QScrollArea>
+#include <QScopeGuard>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -124,6 +129,7 @@ private slots:
     void darkPaletteLegendContrasts();
     void throwPlotTicksAndLegendStayLegible();
     void resultColumnsShowTheirNumbers();
+    void tableColumnsAreReadableInEnglishAndGerman();
     // 5 fit words
     void singularIsNotDetermined();
     // 6 files
@@ -499,6 +505,104 @@ void TestFinish::resultColumnsShowTheirNumbers()
         }
 }
 
+namespace {
+/// Why a column of `t` is not readable ("" when every one is): a word of a visible cell or
+/// of its header wider than its column (Qt then breaks it letter by letter), or columns
+/// wider together than the table (it scrolls sideways).
+QString unreadable(QTableWidget* t)
+{
+    // Twice: row labels that wrap narrow the vertical header, and so widen the viewport.
+    for (int pass = 0; pass < 2; ++pass) {
+        ui::refitColumns(t);
+        QCoreApplication::processEvents();
+    }
+    const QFontMetrics fm(t->font());
+    const QFontMetrics hfm(t->horizontalHeader()->font());
+    static const QRegularExpression breaks(QStringLiteral("(?<=[-/\\x{2013}\\x{00AD}])|\\s+"));
+    int total = 0;
+    for (int c = 0; c < t->columnCount(); ++c) {
+        if (t->isColumnHidden(c))
+            continue;
+        total += t->columnWidth(c);
+        auto check = [&](const QFontMetrics& m, const QString& text, int row) -> QString {
+            for (const QString& w : text.split(breaks, Qt::SkipEmptyParts))
+                if (m.horizontalAdvance(w) + 4 > t->columnWidth(c))
+                    return QStringLiteral("%1: column %2 row %3 is %4 px, '%5' needs %6")
+                        .arg(t->accessibleName())
+                        .arg(c)
+                        .arg(row)
+                        .arg(t->columnWidth(c))
+                        .arg(w)
+                        .arg(m.horizontalAdvance(w) + 4);
+            return {};
+        };
+        if (const QTableWidgetItem* h = t->horizontalHeaderItem(c))
+            if (QString why = check(hfm, h->text(), -1); !why.isEmpty())
+                return why;
+        for (int r = 0; r < t->rowCount(); ++r) {
+            const QTableWidgetItem* it = t->item(r, c);
+            if (!it || t->isRowHidden(r) || t->columnSpan(r, c) > 1)
+                continue;
+            if (QString why = check(fm, it->text(), r); !why.isEmpty())
+                return why;
+        }
+    }
+    if (total > t->viewport()->width())
+        return QStringLiteral("%1: columns %2 px in a %3 px table")
+            .arg(t->accessibleName())
+            .arg(total)
+            .arg(t->viewport()->width());
+    return {};
+}
+} // namespace
+
+void TestFinish::tableColumnsAreReadableInEnglishAndGerman()
+{
+    // The Results, Fit and EDR results tables at 1366 x 738 in English and German: no word
+    // broken inside ("Ausgabe" was 30 px wide and broke "Fahrzeuggeschwindigkeit" letter by
+    // letter), no table scrolling sideways.
+    const auto english = qScopeGuard([] { ui::installTranslators(QStringLiteral("en")); });
+    for (const QString& language : {QStringLiteral("en"), QStringLiteral("de")}) {
+        delete m_window;
+        ui::installTranslators(language);
+        m_window = new ui::MainWindow;
+        QVERIFY(m_window->openExample(QStringLiteral("arc-csi-2017-s8.trajecta.json")));
+        m_window->resize(1366, 738);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window));
+        QTest::qWait(50);
+        QTableWidget* results = m_window->resultsPanel()->table();
+        QString why = unreadable(results);
+        QVERIFY2(why.isEmpty(), qPrintable(language + QStringLiteral(": ") + why));
+        QVERIFY(m_window->raisePanel(QStringLiteral("fit")));
+        QSignalSpy finished(m_window->fitPanel(), &ui::FitPanel::fitFinished);
+        QVERIFY(m_window->fitPanel()->runFit());
+        QVERIFY(finished.wait(60000));
+        QTest::qWait(50);
+        const QList<QTableWidget*> fitTables = m_window->fitPanel()->findChildren<QTableWidget*>();
+        QCOMPARE(fitTables.size(), 2);
+        for (QTableWidget* t : fitTables) {
+            QVERIFY(t->rowCount() > 0);
+            why = unreadable(t);
+            QVERIFY2(why.isEmpty(), qPrintable(language + QStringLiteral(": ") + why));
+            // Every row shows (the panel scrolls as a whole, not the table).
+            int rows = t->horizontalHeader()->height();
+            for (int r = 0; r < t->rowCount(); ++r)
+                rows += t->rowHeight(r);
+            QVERIFY2(t->height() >= rows, qPrintable(QStringLiteral("%1: %2 px for %3 px of rows")
+                                                         .arg(language)
+                                                         .arg(t->height())
+                                                         .arg(rows)));
+        }
+        QVERIFY(m_window->openExample(QStringLiteral("iptm2018-test3.trajecta.json")));
+        QTest::qWait(100);
+        QTableWidget* edr = m_window->edrWorkspace()->results()->table();
+        QVERIFY(edr->isVisible());
+        why = unreadable(edr);
+        QVERIFY2(why.isEmpty(), qPrintable(language + QStringLiteral(": ") + why));
+    }
+}
+
 // 5 ---------------------------------------------------------------------------------------
 
 void TestFinish::singularIsNotDetermined()
@@ -664,14 +768,16 @@ void TestFinish::tablesCopyAsTsvAndCsv()
     // The results panel's table: every visible output, and a CSV file.
     QTableWidget* results = m_window->resultsPanel()->table();
     const QString tsv = ui::tableText(results, QLatin1Char('\t'));
-    int visible = 0;
+    int visible = 0; // outputs shown (each under its name's caption row)
     for (int r = 0; r < results->rowCount(); ++r)
-        visible += !results->isRowHidden(r);
+        visible += !results->isRowHidden(r) &&
+                   !results->item(r, 0)->data(ui::kCaptionRowRole).toBool();
     QCOMPARE(int(tsv.count(QLatin1Char('\n'))), visible + 1);
     QTemporaryDir dir;
     QString error;
     QVERIFY(ui::exportTableCsv(results, dir.filePath(QStringLiteral("r.csv")), &error));
-    QVERIFY(readAll(dir.filePath(QStringLiteral("r.csv"))).startsWith(QStringLiteral("Symbol,")));
+    QVERIFY(readAll(dir.filePath(QStringLiteral("r.csv")))
+                .startsWith(QStringLiteral("Symbol,Output,Model,Measured,Residual\n")));
     QVERIFY(!ui::exportTableCsv(results, QStringLiteral("/nonexistent/dir/r.csv"), &error));
     QVERIFY(!error.isEmpty());
     // Both actions are in the table's context menu.

@@ -5,6 +5,7 @@
 
 #include "document/casedocument.h"
 #include "document/diagnostictext.h"
+#include "panels/tableactions.h"
 #include "render/displayunits.h"
 
 #include <QHeaderView>
@@ -34,8 +35,10 @@ EdrResultsPanel::EdrResultsPanel(CaseDocument* doc, QWidget* parent) : QWidget(p
     m_table = new QTableWidget;
     m_table->setObjectName(QStringLiteral("EdrResultsTable"));
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table->setAccessibleName(tr("EDR results per recorder"));
+    // As wide as the dock, its values breaking between words rather than scrolling sideways
+    // at 1366 px.
+    fitColumnsToWidth(m_table);
     m_diagnostics = new QListWidget;
     m_diagnostics->setObjectName(QStringLiteral("EdrDiagnostics"));
     m_diagnostics->setWordWrap(true);

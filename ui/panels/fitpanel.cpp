@@ -21,6 +21,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -39,7 +40,19 @@ FitPanel::FitPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent), m_doc(
 {
     setObjectName(QStringLiteral("FitPanel"));
 
-    auto* layout = new QVBoxLayout(this);
+    // The panel scrolls as a whole: in a 738-px window the bounds' spin boxes were squeezed
+    // below their height and each table showed one row. The tables show all their rows.
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("FitPanelScroll"));
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    outer->addWidget(scroll);
+    auto* content = new QWidget(scroll);
+    scroll->setWidget(content);
+    auto* layout = new QVBoxLayout(content);
     layout->setContentsMargins(4, 4, 4, 4);
     auto* freeBox = new QGroupBox(tr("&Free inputs and bounds"), this);
     auto* grid = new QGridLayout(freeBox);
@@ -118,10 +131,12 @@ FitPanel::FitPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent), m_doc(
     for (QTableWidget* t : {m_parameters, m_residuals}) {
         t->verticalHeader()->hide();
         t->setEditTriggers(QAbstractItemView::NoEditTriggers);
-        t->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-        t->horizontalHeader()->setStretchLastSection(true);
         installTableActions(t);
-        layout->addWidget(t, 1);
+        // Every column readable in a 1366-px window, in German too: words wrap, not letters.
+        fitColumnsToWidth(t);
+        t->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+        t->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+        layout->addWidget(t);
     }
     m_parameters->setAccessibleName(tr("Fitted parameters"));
     m_residuals->setAccessibleName(tr("Fit residuals"));

@@ -31,36 +31,43 @@ ResultsPanel::ResultsPanel(CaseDocument* doc, QWidget* parent) : QWidget(parent)
     layout->addWidget(splitter);
 
     const auto& outputs = core::pedestrianOutputRules();
-    m_table = new QTableWidget(static_cast<int>(outputs.size()), Columns, splitter);
+    // Each output is two rows: its name as a caption across the table, then its symbol and
+    // numbers. A name column beside four numbers was about 30 px wide in a 1366-px window
+    // and broke German compound words letter by letter; across the table it reads whole.
+    // The name column stays in the copied and exported table.
+    m_table = new QTableWidget(2 * static_cast<int>(outputs.size()), Columns, splitter);
     m_table->setHorizontalHeaderLabels(
         {tr("Symbol"), tr("Output"), tr("Model"), tr("Measured"), tr("Residual")});
     m_table->verticalHeader()->hide();
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
-    // The numbers take the room they need; the name gets the rest, and its tooltip and a
-    // word-wrapped row keep a long name readable in a narrow dock.
-    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_table->horizontalHeader()->setSectionResizeMode(Label, QHeaderView::Stretch);
-    m_table->horizontalHeader()->setMinimumSectionSize(m_table->fontMetrics().averageCharWidth() *
-                                                       6);
-    m_table->setWordWrap(true);
-    m_table->setTextElideMode(Qt::ElideNone);
-    m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table->setAccessibleName(tr("Model outputs"));
+    m_table->horizontalHeaderItem(Label)->setData(kExportedColumnRole, true);
+    m_table->setColumnHidden(Label, true);
+    m_table->setShowGrid(false);
     installTableActions(m_table);
-    for (int r = 0; r < static_cast<int>(outputs.size()); ++r) {
-        const auto& o = outputs[static_cast<size_t>(r)];
-        m_table->setItem(r, Symbol, new QTableWidgetItem(QString::fromLatin1(o.symbol)));
-        auto* label = new QTableWidgetItem(QCoreApplication::translate("Quantity", o.label));
-        label->setToolTip(label->text());
-        m_table->setItem(r, Label, label);
+    QFont captionFont = m_table->font();
+    captionFont.setItalic(true);
+    for (int k = 0; k < static_cast<int>(outputs.size()); ++k) {
+        const auto& o = outputs[static_cast<size_t>(k)];
+        const QString name = QCoreApplication::translate("Quantity", o.label);
+        auto* caption = new QTableWidgetItem(name);
+        caption->setData(kCaptionRowRole, true);
+        caption->setFont(captionFont);
+        m_table->setItem(2 * k, Symbol, caption);
+        m_table->setSpan(2 * k, Symbol, 1, Columns);
+        const int r = 2 * k + 1;
+        auto* symbol = new QTableWidgetItem(QString::fromLatin1(o.symbol));
+        symbol->setToolTip(name);
+        m_table->setItem(r, Symbol, symbol);
+        m_table->setItem(r, Label, new QTableWidgetItem(name));
         for (int c = Value; c < Columns; ++c) {
             auto* item = new QTableWidgetItem;
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
             m_table->setItem(r, c, item);
         }
     }
-    m_table->resizeColumnToContents(Symbol);
+    fitColumnsToWidth(m_table);
 
     auto* box = new QWidget(splitter);
     auto* boxLayout = new QVBoxLayout(box);
@@ -96,9 +103,11 @@ void ResultsPanel::refreshTable()
     const core::PedestrianOutputs& out = m_doc->outputs();
     const core::UnitSystem units = m_doc->unitSystem();
     const bool valid = m_doc->isValid();
-    for (int r = 0; r < static_cast<int>(outputs.size()); ++r) {
-        const auto& o = outputs[static_cast<size_t>(r)];
+    for (int k = 0; k < static_cast<int>(outputs.size()); ++k) {
+        const auto& o = outputs[static_cast<size_t>(k)];
         const bool applies = !o.vehicle || m_doc->impactType() != core::ImpactType::RiderVault;
+        const int r = 2 * k + 1;
+        m_table->setRowHidden(r - 1, !applies);
         m_table->setRowHidden(r, !applies);
         const double v = out.*(o.member);
         m_table->item(r, Value)->setText(valid ? formatDisplay(v, o.dimension, units, 3)

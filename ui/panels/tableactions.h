@@ -25,4 +25,20 @@ bool exportTableCsv(const QTableWidget* table, const QString& path, QString* err
 /// Adds Copy (TSV) and Export CSV to the table's context menu and Ctrl+C.
 void installTableActions(QTableWidget* table);
 
+/// A row of `table` whose first item carries this role (true) is a caption: its text spans
+/// the row and names the row under it. tableText leaves it out.
+constexpr int kCaptionRowRole = 0x0100 + 40; // Qt::UserRole + 40
+/// A hidden column whose header item carries this role (true) is still copied and exported
+/// (a caption row shows its text instead).
+constexpr int kExportedColumnRole = 0x0100 + 41;
+
+/// Keeps the columns of `table` as wide as the table allows and no wider: each column gets
+/// its contents' width while they all fit; in a narrower table the cells and headers break
+/// between words (never inside one) and the columns share the room by what they lose; only
+/// when even single words do not fit does the table scroll sideways. Follows resizes and
+/// content changes.
+void fitColumnsToWidth(QTableWidget* table);
+/// Refits now (tests; a change of contents refits by itself at the next event loop turn).
+void refitColumns(QTableWidget* table);
+
 } // namespace trajecta::ui
