@@ -5589,6 +5589,10 @@ Der Impulssatz ergibt ein Fahrzeug-Delta-V von %1; mit dem aufgezeichneten Delta
         <translation>Verborgene Eingaben:</translation>
     </message>
     <message>
+        <source>No pedestrian inputs to hide. The EDR section&apos;s known true values are left out of the student&apos;s copy.</source>
+        <translation>Keine Fußgänger-Eingaben zu verbergen. Die bekannten wahren Werte des EDR-Teils fehlen in der Kopie für Lernende.</translation>
+    </message>
+    <message>
         <source>Add Task</source>
         <translation>Aufgabe hinzufügen</translation>
     </message>

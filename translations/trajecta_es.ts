@@ -5589,6 +5589,10 @@ La cantidad de movimiento da un delta-V del vehículo de %1; compárelo con el d
         <translation>Entradas ocultas:</translation>
     </message>
     <message>
+        <source>No pedestrian inputs to hide. The EDR section&apos;s known true values are left out of the student&apos;s copy.</source>
+        <translation>No hay entradas de peatón que ocultar. Los valores reales conocidos de la sección EDR no pasan a la copia del alumno.</translation>
+    </message>
+    <message>
         <source>Add Task</source>
         <translation>Añadir tarea</translation>
     </message>

@@ -120,6 +120,11 @@ ExerciseTaskEditor::ExerciseTaskEditor(const core::Case& c, const QString& id, Q
     m_percentile->addItem(tr("best estimate"), QString());
     for (const char* p : {"p05", "p50", "p95"})
         m_percentile->addItem(QString::fromLatin1(p), QString::fromLatin1(p));
+    // Long item texts (input labels, German) must not widen the dialog past the screen.
+    for (QComboBox* box : {m_kind, m_name, m_recorder}) {
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(12);
+    }
     auto* askRow = new QHBoxLayout;
     askRow->addWidget(m_kind);
     askRow->addWidget(m_name, 1);
@@ -366,8 +371,15 @@ SaveExerciseDialog::SaveExerciseDialog(core::Case c, QWidget* parent)
             item->setCheckState(Qt::Unchecked);
         }
     }
-    auto* hiddenNote =
-        new QLabel(tr("Each hidden input must be the solve's unknown or free in the fit."));
+    auto* hiddenNote = new QLabel(
+        m_hidden->count() > 0
+            ? tr("Each hidden input must be the solve's unknown or free in the fit.")
+            : tr("No pedestrian inputs to hide. The EDR section's known true values are left "
+                 "out of the student's copy."));
+    m_hidden->setVisible(m_hidden->count() > 0);
+    // An EDR case's exercise is on the EDR topics.
+    if (!m_case.pedestrian && m_case.edr)
+        m_topic->setCurrentIndex(std::max(0, m_topic->findData("edr-closing-speed")));
     hiddenNote->setWordWrap(true);
     auto* hiddenBox = new QWidget;
     auto* hiddenLayout = new QVBoxLayout(hiddenBox);
@@ -399,6 +411,7 @@ SaveExerciseDialog::SaveExerciseDialog(core::Case c, QWidget* parent)
     m_editors->addWidget(none);
     splitter->addWidget(m_editors);
     splitter->setStretchFactor(1, 1);
+    splitter->setSizes({460, 520});
     connect(m_tasks, &QListWidget::currentRowChanged, this,
             [this](int row) { m_editors->setCurrentIndex(row < 0 ? 0 : row + 1); });
 

@@ -90,7 +90,15 @@ ExerciseThumbnail exerciseThumbnail(const core::Exercise& exercise, const QSize&
         data.r0Point.reset();
         render::VehicleDiagramFigure figure(style);
         figure.setData(data, t.source.units);
-        figure.paint(&p, target);
+        // The diagram's labels need more room than a card has: drawn at twice the size and
+        // scaled down.
+        QImage large(size * 2, QImage::Format_ARGB32_Premultiplied);
+        large.fill(style.background());
+        {
+            QPainter lp(&large);
+            figure.paint(&lp, QRectF(QPointF(0, 0), QSizeF(size * 2)));
+        }
+        p.drawImage(target, large.scaled(size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation));
         t.texts << QString::fromStdString(data.vehicleName);
         for (const auto& r : data.recorders)
             t.texts << QString::fromStdString(r.name);
@@ -110,10 +118,16 @@ TrainingGallery::TrainingGallery(std::vector<core::Exercise> exercises, QWidget*
     intro->setWordWrap(true);
     layout->addWidget(intro);
     m_cards = new QListWidget;
-    m_cards->setSpacing(6);
+    // Cards in rows: the thumbnail above the title, topic and level.
+    m_cards->setViewMode(QListView::IconMode);
+    m_cards->setMovement(QListView::Static);
+    m_cards->setResizeMode(QListView::Adjust);
+    m_cards->setWrapping(true);
     m_cards->setWordWrap(true);
-    const QSize thumb(200, 100);
+    m_cards->setSpacing(4);
+    const QSize thumb(220, 110);
     m_cards->setIconSize(thumb);
+    m_cards->setGridSize(QSize(thumb.width() + 24, thumb.height() + 5 * fontMetrics().height()));
     const render::FigureStyle style = render::FigureStyle::screen(palette(), font());
     for (std::size_t i = 0; i < m_exercises.size(); ++i) {
         const core::ExerciseSpec& s = m_exercises[i].spec;
@@ -122,8 +136,12 @@ TrainingGallery::TrainingGallery(std::vector<core::Exercise> exercises, QWidget*
                                     .arg(QString::fromStdString(s.title),
                                          QString::fromStdString(s.topic), levelText(s.level)));
         item->setData(Qt::UserRole, static_cast<int>(i));
-        item->setIcon(
-            QIcon(QPixmap::fromImage(exerciseThumbnail(m_exercises[i], thumb, style).image)));
+        // The same picture when the card is selected (not tinted with the highlight).
+        const QPixmap picture =
+            QPixmap::fromImage(exerciseThumbnail(m_exercises[i], thumb, style).image);
+        QIcon icon(picture);
+        icon.addPixmap(picture, QIcon::Selected);
+        item->setIcon(icon);
         item->setToolTip(QString::fromStdString(s.brief));
         m_cards->addItem(item);
     }
@@ -135,7 +153,7 @@ TrainingGallery::TrainingGallery(std::vector<core::Exercise> exercises, QWidget*
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(m_cards, &QListWidget::itemActivated, this, &QDialog::accept);
     layout->addWidget(buttons);
-    resize(640, 520);
+    resize(3 * (thumb.width() + 24) + 60, 640);
 }
 
 const core::Exercise* TrainingGallery::chosen() const
