@@ -16,6 +16,7 @@ add_library(trajecta_render STATIC
   textfit.h textfit.cpp
   viridis.h viridis.cpp
   figure.h figure.cpp
+  referencemark.h referencemark.cpp
   chartfigure.h chartfigure.cpp
   pedestrianfiguredata.h pedestrianfiguredata.cpp
   scenefigure.h scenefigure.cpp

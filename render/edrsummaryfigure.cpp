@@ -88,6 +88,13 @@ double EdrSummaryFigure::xAt(double si) const
     return m_plot.left() + m_plot.width() * toDisplay(si, kSpeed, units(), kRoad) / m_hi;
 }
 
+std::optional<Figure::ReferencePlace> EdrSummaryFigure::referenceX(double dv) const
+{
+    if (m_data.rows.empty())
+        return std::nullopt;
+    return ReferencePlace{xAt(dv), m_plot};
+}
+
 double EdrSummaryFigure::rowY(int k) const
 {
     return m_plot.top() + (k + 0.5) * m_rowH;

@@ -43,6 +43,8 @@ public:
     explicit EdrSummaryFigure(const FigureStyle& style = FigureStyle::print());
 
     void setData(const EdrSummaryData& data, core::UnitSystem units);
+    /// Reference marks are |Δv| values (render/referencemark.h).
+    std::optional<ReferencePlace> referenceX(double dv) const override;
     const EdrSummaryData& data() const { return m_data; }
     /// Value (m/s) -> figure x, and the centre y of row `k`.
     double xAt(double si) const;

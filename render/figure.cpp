@@ -6,6 +6,7 @@
 #include <QPainter>
 
 #include <cmath>
+#include <utility>
 
 namespace trajecta::render {
 
@@ -49,6 +50,11 @@ void Figure::paint(QPainter* p, const QRectF& target)
     p->setRenderHint(QPainter::Antialiasing);
     p->setRenderHint(QPainter::TextAntialiasing);
     draw(p);
+    if (!m_marks.empty() && referenceX(0.0)) {
+        const QRectF plot = referenceX(0.0)->plot;
+        drawReferenceMarks(p, m_style, m_upp, plot,
+                           [this](double si) { return referenceX(si)->x; }, m_marks);
+    }
     p->restore();
 }
 

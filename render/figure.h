@@ -10,11 +10,16 @@
 // can map between data and pixels for readouts and drags.
 
 #include "render/figurestyle.h"
+#include "render/referencemark.h"
 #include "units/units.h"
 
 #include <QCoreApplication>
 #include <QRectF>
 #include <QSizeF>
+
+#include <optional>
+#include <utility>
+#include <vector>
 
 class QPainter;
 
@@ -42,6 +47,11 @@ public:
     /// Height over width that suits the figure's content (a report's figure box).
     virtual double preferredAspect() const { return 0.62; }
 
+    /// Values marked across the plot (render/referencemark.h), drawn over the figure by
+    /// paint() where referenceX() places them; a figure that places none ignores them.
+    void setReferenceMarks(std::vector<ReferenceMark> marks) { m_marks = std::move(marks); }
+    const std::vector<ReferenceMark>& referenceMarks() const { return m_marks; }
+
 protected:
     explicit Figure(core::UnitSystem units, const FigureStyle& style);
     /// Sets the unit system (callers redo their data afterwards).
@@ -52,6 +62,18 @@ protected:
     virtual void relayout() = 0;
     /// Draws the figure with its top-left corner at (0, 0) of `p`.
     virtual void draw(QPainter* p) = 0;
+    /// Where a reference mark of value `si` (SI, the horizontal axis' quantity) goes: its x
+    /// in figure coordinates (off the plot when outside its range) and the plot it spans;
+    /// nullopt (the default) for a figure that does not place marks.
+    struct ReferencePlace {
+        double x;
+        QRectF plot;
+    };
+    virtual std::optional<ReferencePlace> referenceX(double si) const
+    {
+        (void)si;
+        return std::nullopt;
+    }
     /// Marks the layout stale (new data); the next paint or layout() redoes it.
     void invalidate() { m_stale = true; }
     /// Redoes the layout if it is stale.
@@ -63,6 +85,7 @@ private:
     QSizeF m_size{640, 400};
     double m_upp = 96.0 / 72.0;
     bool m_stale = true;
+    std::vector<ReferenceMark> m_marks;
 };
 
 } // namespace trajecta::render

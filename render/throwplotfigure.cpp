@@ -124,6 +124,14 @@ QPointF ThrowPlotFigure::toPixel(double speed, double throwDistance) const
                       m_hanBrach);
 }
 
+std::optional<Figure::ReferencePlace> ThrowPlotFigure::referenceX(double speed) const
+{
+    // The speed axis has its range whenever a plot is drawn, the Type I curves alone too.
+    if (!(m_x->max() > m_x->min()))
+        return std::nullopt;
+    return ReferencePlace{toPixel(speed, 0.0).x(), plotArea()};
+}
+
 std::optional<double> ThrowPlotFigure::hanBrachAt(double speed) const
 {
     for (size_t i = 1; i < m_speed.size(); ++i) {

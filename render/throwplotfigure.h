@@ -47,6 +47,8 @@ public:
     /// covers it.
     std::optional<double> hanBrachAt(double speed) const;
     double preferredAspect() const override { return 0.66; }
+    /// Reference marks are impact speeds (render/referencemark.h).
+    std::optional<ReferencePlace> referenceX(double speed) const override;
 
 protected:
     /// Thins the axes' ticks until every tick label has room.

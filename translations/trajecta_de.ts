@@ -1897,6 +1897,10 @@
 <context>
     <name>trajecta::ui::EdrMonteCarloPanel</name>
     <message>
+        <source>Exercise: run the Monte Carlo (or compute the results) to see the recorders&apos; estimates.</source>
+        <translation>Übung: Starten Sie die Monte-Carlo-Simulation (oder berechnen Sie die Ergebnisse), um die Schätzungen der Aufzeichner zu sehen.</translation>
+    </message>
+    <message>
         <location filename="../ui/edr/edrmontecarlopanel.cpp" line="+50"/>
         <source>Run Monte Carlo</source>
         <translation>Monte-Carlo-Simulation starten</translation>
@@ -1983,6 +1987,14 @@
 </context>
 <context>
     <name>trajecta::ui::EdrResultsPanel</name>
+    <message>
+        <source>Exercise: the results are not shown until you compute them. Set up the recorders and vehicles, then compute.</source>
+        <translation>Übung: Die Ergebnisse erscheinen erst, wenn Sie sie berechnen. Richten Sie Aufzeichner und Fahrzeuge ein, dann berechnen Sie.</translation>
+    </message>
+    <message>
+        <source>Compute Results</source>
+        <translation>Ergebnisse berechnen</translation>
+    </message>
     <message>
         <location filename="../ui/edr/edrresultspanel.cpp" line="+35"/>
         <source>EDR results per recorder</source>
@@ -4206,6 +4218,14 @@
 <context>
     <name>trajecta::ui::PulseImportDialog</name>
     <message>
+        <source>your choice</source>
+        <translation>Ihre Wahl</translation>
+    </message>
+    <message>
+        <source>Exercise: the pulse warnings are shown with the results (Compute Results in the EDR results).</source>
+        <translation>Übung: Die Warnungen zum Puls erscheinen mit den Ergebnissen (Ergebnisse berechnen unter EDR-Ergebnisse).</translation>
+    </message>
+    <message>
         <location filename="../ui/edr/pulseimportdialog.cpp" line="+196"/>
         <source>Import Pulse for %1</source>
         <translation>Puls für %1 importieren</translation>
@@ -4643,6 +4663,38 @@
 </context>
 <context>
     <name>trajecta::ui::ReportWriter</name>
+    <message>
+        <source>Exercise</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <source>Task</source>
+        <translation>Aufgabe</translation>
+    </message>
+    <message>
+        <source>Question</source>
+        <translation>Frage</translation>
+    </message>
+    <message>
+        <source>Answer</source>
+        <translation>Antwort</translation>
+    </message>
+    <message>
+        <source>Grade</source>
+        <translation>Bewertung</translation>
+    </message>
+    <message>
+        <source>Expected</source>
+        <translation>Erwartet</translation>
+    </message>
+    <message>
+        <source>Measured truth</source>
+        <translation>Gemessener Wert</translation>
+    </message>
+    <message>
+        <source>Score: %1</source>
+        <translation>Ergebnis: %1</translation>
+    </message>
     <message>
         <location filename="../ui/report/reportwriter.cpp" line="+71"/>
         <source>Reconstruction report of %1, case file SHA-256 %2</source>
@@ -5112,6 +5164,14 @@ Der Impulssatz ergibt ein Fahrzeug-Delta-V von %1; mit dem aufgezeichneten Delta
 </context>
 <context>
     <name>trajecta::ui::TaskPanel</name>
+    <message>
+        <source>Task %1: expected %2</source>
+        <translation>Aufgabe %1: erwartet %2</translation>
+    </message>
+    <message>
+        <source>Task %1: measured %2</source>
+        <translation>Aufgabe %1: gemessen %2</translation>
+    </message>
     <message>
         <location filename="../ui/training/taskpanel.cpp" line="+33"/>
         <source>Task %1</source>

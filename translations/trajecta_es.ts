@@ -1897,6 +1897,10 @@
 <context>
     <name>trajecta::ui::EdrMonteCarloPanel</name>
     <message>
+        <source>Exercise: run the Monte Carlo (or compute the results) to see the recorders&apos; estimates.</source>
+        <translation>Ejercicio: ejecute el Monte Carlo (o calcule los resultados) para ver las estimaciones de los registradores.</translation>
+    </message>
+    <message>
         <location filename="../ui/edr/edrmontecarlopanel.cpp" line="50"/>
         <source>Run Monte Carlo</source>
         <translation>Ejecutar Monte Carlo</translation>
@@ -1983,6 +1987,14 @@
 </context>
 <context>
     <name>trajecta::ui::EdrResultsPanel</name>
+    <message>
+        <source>Exercise: the results are not shown until you compute them. Set up the recorders and vehicles, then compute.</source>
+        <translation>Ejercicio: los resultados no se muestran hasta que los calcule. Configure los registradores y los vehículos y luego calcule.</translation>
+    </message>
+    <message>
+        <source>Compute Results</source>
+        <translation>Calcular resultados</translation>
+    </message>
     <message>
         <location filename="../ui/edr/edrresultspanel.cpp" line="35"/>
         <source>EDR results per recorder</source>
@@ -4206,6 +4218,14 @@
 <context>
     <name>trajecta::ui::PulseImportDialog</name>
     <message>
+        <source>your choice</source>
+        <translation>su elección</translation>
+    </message>
+    <message>
+        <source>Exercise: the pulse warnings are shown with the results (Compute Results in the EDR results).</source>
+        <translation>Ejercicio: las advertencias del pulso se muestran con los resultados (Calcular resultados en los resultados EDR).</translation>
+    </message>
+    <message>
         <location filename="../ui/edr/pulseimportdialog.cpp" line="196"/>
         <source>Import Pulse for %1</source>
         <translation>Importar pulso para %1</translation>
@@ -4643,6 +4663,38 @@
 </context>
 <context>
     <name>trajecta::ui::ReportWriter</name>
+    <message>
+        <source>Exercise</source>
+        <translation>Ejercicio</translation>
+    </message>
+    <message>
+        <source>Task</source>
+        <translation>Tarea</translation>
+    </message>
+    <message>
+        <source>Question</source>
+        <translation>Pregunta</translation>
+    </message>
+    <message>
+        <source>Answer</source>
+        <translation>Respuesta</translation>
+    </message>
+    <message>
+        <source>Grade</source>
+        <translation>Calificación</translation>
+    </message>
+    <message>
+        <source>Expected</source>
+        <translation>Esperado</translation>
+    </message>
+    <message>
+        <source>Measured truth</source>
+        <translation>Valor medido</translation>
+    </message>
+    <message>
+        <source>Score: %1</source>
+        <translation>Puntuación: %1</translation>
+    </message>
     <message>
         <location filename="../ui/report/reportwriter.cpp" line="71"/>
         <source>Reconstruction report of %1, case file SHA-256 %2</source>
@@ -5112,6 +5164,14 @@ La cantidad de movimiento da un delta-V del vehículo de %1; compárelo con el d
 </context>
 <context>
     <name>trajecta::ui::TaskPanel</name>
+    <message>
+        <source>Task %1: expected %2</source>
+        <translation>Tarea %1: esperado %2</translation>
+    </message>
+    <message>
+        <source>Task %1: measured %2</source>
+        <translation>Tarea %1: medido %2</translation>
+    </message>
     <message>
         <location filename="../ui/training/taskpanel.cpp" line="33"/>
         <source>Task %1</source>

@@ -70,7 +70,7 @@ add_library(trajecta_report STATIC
   report/appendix.h report/appendix.cpp
   report/reportwriter.h report/reportwriter.cpp)
 target_link_libraries(trajecta_report
-  PUBLIC trajecta_ui_document Trajecta::Render Qt6::Gui
+  PUBLIC trajecta_ui_document trajecta_exercise Trajecta::Render Qt6::Gui
   PRIVATE Qt6::PrintSupport)
 # The build the reproducibility appendix states.
 target_compile_definitions(trajecta_report PRIVATE
@@ -141,7 +141,7 @@ add_library(trajecta_ui_training STATIC
   training/saveexercisedialog.h training/saveexercisedialog.cpp)
 target_include_directories(trajecta_ui_training PUBLIC ${TRAJECTA_UI_INCLUDE_DIR})
 target_link_libraries(trajecta_ui_training
-  PUBLIC trajecta_ui_document trajecta_exercise Trajecta::Render Qt6::Widgets)
+  PUBLIC trajecta_ui_document trajecta_ui_edr trajecta_exercise Trajecta::Render Qt6::Widgets)
 file(GLOB TRAJECTA_EXERCISE_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/resources/exercises/*")
 qt_add_resources(trajecta_ui_training "exercises"
   PREFIX "/exercises"

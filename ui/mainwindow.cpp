@@ -21,6 +21,7 @@
 #include "report/reportwriter.h"
 #include "settings/settingsdialog.h"
 #include "training/saveexercisedialog.h"
+#include "training/taskpanel.h"
 #include "training/traininggallery.h"
 #include "views/sceneview.h"
 
@@ -575,6 +576,9 @@ ReportOptions MainWindow::reportOptions() const
     o.pageSize = reportPageSize();
     o.caseFileName = m_doc->filePath().isEmpty() ? m_doc->displayName()
                                                  : QFileInfo(m_doc->filePath()).fileName();
+    // Student mode: the work on the exercise, as the task panel holds it.
+    if (auto* panel = findChild<TaskPanel*>(); panel && m_doc->isStudentMode())
+        o.exercise = panel->report();
     return o;
 }
 
@@ -585,6 +589,22 @@ std::unique_ptr<ReportWriter> MainWindow::reportWriter() const
     // Carlo. A case with an EDR section is analysed by the report (the document analyses
     // only the pedestrian section).
     const core::Case& c = m_doc->caseData();
+    if (m_doc->isStudentMode() && (!m_doc->hasFullAnalysis() || m_edr->isConcealed())) {
+        // Student mode: the report shows what the student has computed, no more: without
+        // the fit, solve and Monte Carlo the student has not run (they would find the
+        // answers), and without the EDR results while the workspace conceals them.
+        core::Case shown = c;
+        core::CaseAnalysis analysis;
+        if (c.pedestrian) {
+            analysis.pedestrian = m_doc->analysis(); // the full one once the student ran it
+            analysis.diagnostics = analysis.pedestrian->diagnostics;
+        }
+        if (m_edr->isConcealed())
+            shown.edr.reset();
+        else if (c.edr)
+            return std::make_unique<ReportWriter>(c, reportOptions());
+        return std::make_unique<ReportWriter>(shown, analysis, reportOptions());
+    }
     if (m_doc->hasFullAnalysis() && !c.edr) {
         core::CaseAnalysis analysis;
         analysis.pedestrian = m_doc->analysis();

@@ -223,4 +223,36 @@ ExerciseGrade gradeExercise(const Exercise& e, const std::map<std::string, doubl
 /// dimension in `units`.
 std::string exerciseTaskUnit(const ExerciseTask& task, UnitSystem units);
 
+/// A student's work on one task as a report prints it, worded here so that every front end
+/// says the same. Empty `expected` and `truth` unless the task was revealed, and no error
+/// of a checked answer (the answer and its error would give the expected answer away).
+struct ExerciseTaskReport {
+    std::string id, question;
+    std::string answer;   ///< "31.0 mph", or "not answered"
+    std::string grade;    ///< "correct", "incorrect: outside the tolerance of 3 %", "not checked"
+    std::string expected; ///< "31.50 mph (the model's answer)", when revealed
+    std::string truth;    ///< "31.5 mph, measured: <source>", when revealed and given
+};
+
+/// The work on an exercise: its brief, each task, and the score of the checked tasks.
+struct ExerciseReport {
+    std::string title, brief;
+    std::vector<ExerciseTaskReport> tasks;
+    std::string score; ///< "2 of 3 tasks checked correct"
+};
+
+/// The student's state of a task for exerciseReport().
+struct ExerciseTaskWork {
+    std::optional<double> answer;   ///< SI, as typed (absent: not answered)
+    bool checked = false;           ///< the answer was checked (graded)
+    std::optional<double> expected; ///< SI, when the task was revealed (or checked)
+    bool revealed = false;
+};
+
+/// The report of a student's work, in task order (`work` one per task, missing ones
+/// unanswered), values in the tasks' units for `units`. A checked task is graded against
+/// its `expected`.
+ExerciseReport exerciseReport(const Exercise& e, const std::vector<ExerciseTaskWork>& work,
+                              UnitSystem units);
+
 } // namespace trajecta::core

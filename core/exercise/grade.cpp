@@ -189,4 +189,44 @@ ExerciseGrade gradeExercise(const Exercise& e, const std::map<std::string, doubl
     return gradeExercise(e, answers, expectedAnswers(e, options));
 }
 
+ExerciseReport exerciseReport(const Exercise& e, const std::vector<ExerciseTaskWork>& work,
+                              UnitSystem units)
+{
+    ExerciseReport r;
+    r.title = e.spec.title;
+    r.brief = e.spec.brief;
+    std::size_t checked = 0, correct = 0;
+    for (std::size_t i = 0; i < e.spec.tasks.size(); ++i) {
+        const ExerciseTask& t = e.spec.tasks[i];
+        const ExerciseTaskWork w = i < work.size() ? work[i] : ExerciseTaskWork{};
+        const std::string unit = exerciseTaskUnit(t, units);
+        const auto value = [&unit](double si) { return formatQuantity(si, unit, 2); };
+        ExerciseTaskReport tr;
+        tr.id = t.id;
+        tr.question = t.question;
+        tr.answer = w.answer ? value(*w.answer) : "not answered";
+        if (w.checked && w.answer && w.expected) {
+            ++checked;
+            const bool ok = std::abs(*w.answer - *w.expected) <= t.tolerance.at(*w.expected);
+            correct += ok ? 1 : 0;
+            const std::string tolerance =
+                t.tolerance.relative ? formatNumber(t.tolerance.value * 100.0) + " %"
+                                     : value(t.tolerance.value);
+            tr.grade = ok ? "correct, within the tolerance of " + tolerance
+                          : "incorrect: outside the tolerance of " + tolerance;
+        } else {
+            tr.grade = "not checked";
+        }
+        if (w.revealed && w.expected) {
+            tr.expected = value(*w.expected) + " (the model's answer)";
+            if (t.truth)
+                tr.truth = value(t.truth->value.si) + ", measured: " + t.truth->source;
+        }
+        r.tasks.push_back(std::move(tr));
+    }
+    r.score = std::to_string(correct) + " of " + std::to_string(e.spec.tasks.size()) +
+              " tasks correct (" + std::to_string(checked) + " checked)";
+    return r;
+}
+
 } // namespace trajecta::core

@@ -8,19 +8,32 @@
 #include "exercise/secretsearch.h"
 
 #include "document/casedocument.h"
+#include "edr/edrmontecarlopanel.h"
+#include "edr/edrresultspanel.h"
+#include "edr/edrworkspace.h"
+#include "edr/pulseimportdialog.h"
 #include "mainwindow.h"
 #include "panels/parameterpanel.h"
 #include "panels/quantityrow.h"
 #include "training/taskpanel.h"
 #include "training/traininggallery.h"
+#include "views/histogramview.h"
+#include "views/throwplot.h"
+#include "render/histogramfigure.h"
+#include "render/throwplotfigure.h"
 
 #include <QAbstractButton>
 #include <QAbstractItemView>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QPainter>
+#include <QProcess>
+#include <QPushButton>
+#include <QTableWidget>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -62,6 +75,66 @@ QByteArray windowTexts(QWidget* window)
     return texts.join('\n').toUtf8();
 }
 
+/// Every text of every widget of `window`, shown or not (a tab or dock behind another),
+/// with the item views' cells and the histograms' keys.
+QByteArray allTexts(QWidget* window)
+{
+    QStringList texts;
+    for (QWidget* w : window->findChildren<QWidget*>()) {
+        if (auto* l = qobject_cast<QLabel*>(w))
+            texts << l->text();
+        else if (auto* e = qobject_cast<QLineEdit*>(w))
+            texts << e->text();
+        else if (auto* b = qobject_cast<QAbstractButton*>(w))
+            texts << b->text();
+        texts << w->toolTip() << w->windowTitle() << w->accessibleName();
+        if (auto* v = qobject_cast<QAbstractItemView*>(w); v && v->model()) {
+            const QAbstractItemModel* m = v->model();
+            for (int r = 0; r < m->rowCount(); ++r)
+                for (int c = 0; c < m->columnCount(); ++c)
+                    for (int role : {int(Qt::DisplayRole), int(Qt::ToolTipRole)})
+                        texts << m->data(m->index(r, c), role).toString();
+        }
+        if (auto* h = qobject_cast<ui::HistogramView*>(w))
+            texts << h->histogramFigure()->keyTexts();
+    }
+    return texts.join('\n').toUtf8();
+}
+
+/// The first expected answer of `e` shown in `texts` (in any unit of its dimension), as
+/// "task: form", or "".
+QString shownAnswer(const core::Exercise& e, const std::vector<double>& expected,
+                    const QByteArray& texts)
+{
+    for (std::size_t i = 0; i < e.spec.tasks.size(); ++i) {
+        const QString found = foundForm(texts, expected[i], e.spec.tasks[i].ask.dimension);
+        if (!found.isEmpty())
+            return QString::fromStdString(e.spec.tasks[i].id) + ": " + found;
+    }
+    return {};
+}
+
+/// The text of the report the window exports (File > Export Report), by pdftotext.
+QByteArray reportText(ui::MainWindow& window, const QTemporaryDir& dir)
+{
+    const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
+    QString error;
+    if (!window.exportReport(pdf, &error))
+        qFatal("report: %s", qPrintable(error));
+    QProcess p;
+    p.start(QStringLiteral("pdftotext"), {QStringLiteral("-raw"), pdf, QStringLiteral("-")});
+    p.waitForFinished(60000);
+    return p.readAllStandardOutput().simplified();
+}
+
+bool isEdrExercise(const core::Exercise& e)
+{
+    for (const auto& t : e.spec.tasks)
+        if (t.ask.kind == core::ExerciseAsk::Kind::Edr)
+            return true;
+    return false;
+}
+
 const core::Exercise& exerciseNamed(const std::vector<core::Exercise>& all, const char* title)
 {
     for (const auto& e : all)
@@ -81,6 +154,10 @@ private slots:
     void studentModeHidesTheSecrets();
     void taskPanelChecksHintsRevealsAndExports();
     void trainerSaveKeepsTheBlock();
+    void edrStudentModeConcealsTheAnswers();
+    void pulseImportLeavesTheEndToTheStudent();
+    void revealMarksThePlots();
+    void reportHasTheWorkAndNoSecret();
 };
 
 void TestTraining::initTestCase()
@@ -205,7 +282,7 @@ void TestTraining::trainerSaveKeepsTheBlock()
         QString error;
         QVERIFY2(doc.open(source, &error), qPrintable(error));
         QVERIFY(!doc.isStudentMode() && doc.hiddenInputs().empty());
-        doc.setDetails({QStringLiteral("Edited exercise"), QStringLiteral("A. Trainer"),
+        doc.setDetails({QStringLiteral("Edited exercise"), QStringLiteral("A. Trainer"), {},
                         QStringLiteral("2026-12-16"), QString()});
         const QString saved = dir.filePath(QStringLiteral("%1.trajecta.json").arg(name));
         QVERIFY2(doc.save(saved, &error), qPrintable(error));
@@ -218,6 +295,233 @@ void TestTraining::trainerSaveKeepsTheBlock()
         const core::Exercise after = core::readExerciseFile(saved.toStdString());
         QCOMPARE(after.c.title, std::string("Edited exercise"));
         QCOMPARE(core::expectedAnswers(after), core::expectedAnswers(before));
+    }
+}
+
+void TestTraining::edrStudentModeConcealsTheAnswers()
+{
+    // Every EDR exercise: on open, no task's expected answer (in any unit, 1 to 3 decimals)
+    // nor truth is in any widget, shown or behind another tab; the results panel offers
+    // Compute Results, after which the answers are there (the search can find them).
+    int exercises = 0;
+    for (const core::Exercise& e : ui::bundledExercises()) {
+        if (!isEdrExercise(e))
+            continue;
+        ++exercises;
+        const std::vector<double> expected = core::expectedAnswers(e);
+        ui::MainWindow window;
+        window.resize(1366, 738);
+        window.show();
+        QString error;
+        QVERIFY2(ui::startStudentMode(&window, window.document(), e, &error), qPrintable(error));
+        window.workspaces()->setCurrentIndex(1);
+        QCoreApplication::processEvents();
+        ui::EdrWorkspace* edr = window.edrWorkspace();
+        QVERIFY(edr->isConcealed());
+        QVERIFY(edr->results()->isConcealed() && edr->monteCarlo()->isConcealed());
+        QVERIFY(edr->results()->computeButton()->isVisible());
+        QCOMPARE(edr->results()->table()->rowCount(), 0);
+        QVERIFY(edr->monteCarlo()->summaryView()->summaryFigure()->referenceMarks().empty());
+        // Every recorder in the editor, as the student may pick it.
+        for (int k = 0; k < int(window.document()->edr()->recorders.size()); ++k) {
+            edr->selectRecorder(k);
+            const QByteArray texts = allTexts(&window);
+            const QString shown = shownAnswer(e, expected, texts);
+            QVERIFY2(shown.isEmpty(),
+                     qPrintable(QString::fromStdString(e.spec.title) + " shows " + shown));
+            for (const Secret& s : secretsOf(e))
+                QVERIFY2(foundForm(texts, s.si, s.dimension).isEmpty(), s.what.c_str());
+        }
+        edr->selectRecorder(0);
+        QTest::mouseClick(edr->results()->computeButton(), Qt::LeftButton);
+        QVERIFY(!edr->isConcealed() && !edr->results()->isConcealed());
+        QVERIFY(edr->results()->table()->rowCount() > 0);
+        QVERIFY2(!shownAnswer(e, expected, allTexts(&window)).isEmpty(),
+                 e.spec.title.c_str());
+        // An edit keeps them shown; a case opened anew conceals them again.
+        window.document()->undoStack()->clear();
+        QVERIFY(ui::startStudentMode(&window, window.document(), e, &error));
+        QVERIFY(edr->isConcealed());
+        QVERIFY(shownAnswer(e, expected, allTexts(&window)).isEmpty());
+    }
+    QCOMPARE(exercises, 4);
+}
+
+void TestTraining::pulseImportLeavesTheEndToTheStudent()
+{
+    // The pulse-end exercise: the import's marker starts at the last row, not at the
+    // automatic end (the answer, 100 ms for recorder A), and says it is the student's choice.
+    const std::vector<core::Exercise> all = ui::bundledExercises();
+    const core::Exercise& e = exerciseNamed(all, "the end of the crash pulse");
+    const double end = core::expectedAnswers(e).at(0);
+    QFile csv(QStringLiteral(TRAJECTA_SOURCE_DIR "/resources/exercises/iptm2018-test3-edr-A.csv"));
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    const QString table = QString::fromUtf8(csv.readAll());
+    const core::EdrRecorder& recorder = e.c.edr->recorders.at(0).recorder;
+    for (bool conceal : {true, false}) {
+        ui::PulseImportDialog dialog(recorder, core::UnitSystem::Imperial);
+        dialog.setConcealAutomaticEnd(conceal);
+        dialog.setText(table, QStringLiteral("A.csv"));
+        QVERIFY(dialog.pulse());
+        const std::size_t last = dialog.pulse()->samples().size() - 1;
+        QCOMPARE(dialog.endIndex(), conceal ? last : dialog.pulse()->automaticEndIndex());
+        const QByteArray texts = allTexts(&dialog);
+        const QString found = foundForm(texts, end, core::Dimension::Time);
+        if (conceal && !found.isEmpty())
+            for (const QByteArray& line : texts.split('\n'))
+                if (line.contains(found.toUtf8()))
+                    qWarning("%s", line.constData());
+        QCOMPARE(found.isEmpty(), conceal);
+    }
+}
+
+void TestTraining::revealMarksThePlots()
+{
+    // Pedestrian: Reveal marks the expected speed and the measured truth on the throw plot
+    // (drawn: the figure's pixels change at the expected speed's x); none before.
+    const std::vector<core::Exercise> all = ui::bundledExercises();
+    {
+        const core::Exercise& e = exerciseNamed(all, "test M6 from the throw distance");
+        ui::MainWindow window;
+        window.resize(1366, 738);
+        window.show();
+        QString error;
+        QVERIFY(ui::startStudentMode(&window, window.document(), e, &error));
+        QCoreApplication::processEvents();
+        auto* plot = window.findChild<ui::ThrowPlot*>();
+        auto* panel = window.findChild<ui::TaskPanel*>();
+        QVERIFY(plot && panel);
+        QVERIFY(plot->throwFigure()->referenceMarks().empty());
+        const auto render = [plot] {
+            QImage image(600, 400, QImage::Format_ARGB32);
+            QPainter p(&image);
+            const_cast<trajecta::render::ThrowPlotFigure*>(plot->throwFigure())
+                ->paint(&p, QRectF(0, 0, 600, 400));
+            return image;
+        };
+        const QImage before = render();
+        panel->reveal(0);
+        QVERIFY(panel->isRevealed(0));
+        const auto& marks = plot->throwFigure()->referenceMarks();
+        QCOMPARE(marks.size(), std::size_t(2));
+        const double expected = core::expectedAnswers(e).at(0);
+        QCOMPARE(marks[0].kind, trajecta::render::ReferenceMark::Kind::Expected);
+        QCOMPARE(marks[0].si, expected);
+        QCOMPARE(marks[1].kind, trajecta::render::ReferenceMark::Kind::Truth);
+        QCOMPARE(marks[1].si, e.spec.tasks[0].truth->value.si);
+        QVERIFY(marks[1].label.contains("measured"));
+        const QImage after = render();
+        const int x = qRound(plot->throwFigure()->toPixel(expected, 0.0).x());
+        const QRectF area = plot->throwFigure()->plotArea();
+        int changed = 0;
+        for (int y = int(area.top()); y < int(area.bottom()); ++y)
+            changed += before.pixel(x, y) != after.pixel(x, y);
+        QVERIFY2(changed > area.height() / 2,
+                 qPrintable(QStringLiteral("%1 at x %2 in %3..%4")
+                                .arg(changed)
+                                .arg(x)
+                                .arg(area.left())
+                                .arg(area.right())));
+        // A new exercise takes the marks away with the old panel.
+        QVERIFY(ui::startStudentMode(&window, window.document(), e, &error));
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+        QVERIFY(plot->throwFigure()->referenceMarks().empty());
+        while (window.document()->undoStack()->canUndo())
+            window.document()->undoStack()->undo();
+    }
+    // EDR: the corrected |dv^CG| on the summary chart, the lateral one on recorder A's
+    // Delta-v_y histogram, once the Monte Carlo has run.
+    {
+        const core::Exercise& e = exerciseNamed(all, "correcting");
+        ui::MainWindow window;
+        window.resize(1366, 738);
+        window.show();
+        QString error;
+        QVERIFY(ui::startStudentMode(&window, window.document(), e, &error));
+        window.workspaces()->setCurrentIndex(1);
+        auto* panel = window.findChild<ui::TaskPanel*>();
+        ui::EdrMonteCarloPanel* mc = window.edrWorkspace()->monteCarlo();
+        QVERIFY(mc->referenceMarks().empty());
+        panel->reveal(0);
+        panel->reveal(1);
+        QCOMPARE(mc->referenceMarks().size(), std::size_t(3)); // lateral + truth, magnitude
+        window.edrWorkspace()->computeResults();
+        QCOMPARE(mc->summaryView()->summaryFigure()->referenceMarks().size(), std::size_t(1));
+        // Not run: recorder A's histogram holds the marks but has no axis to place them on.
+        QVERIFY(!mc->histogram(1)->histogramFigure()->referenceX(0.0));
+        QVERIFY(mc->start());
+        QTRY_VERIFY_WITH_TIMEOUT(mc->result() != nullptr, 60000);
+        mc->recorderBox()->setCurrentIndex(0);
+        QCOMPARE(mc->histogram(1)->histogramFigure()->referenceMarks().size(), std::size_t(2));
+        QVERIFY(mc->histogram(1)->histogramFigure()->referenceX(0.0));
+        QVERIFY(mc->histogram(2)->histogramFigure()->referenceMarks().empty());
+        mc->recorderBox()->setCurrentIndex(1);
+        QVERIFY(mc->histogram(1)->histogramFigure()->referenceMarks().empty());
+    }
+}
+
+void TestTraining::reportHasTheWorkAndNoSecret()
+{
+    if (QStandardPaths::findExecutable(QStringLiteral("pdftotext")).isEmpty())
+        QSKIP("pdftotext (poppler-utils) is needed to read the report");
+    QTemporaryDir dir;
+    const std::vector<core::Exercise> all = ui::bundledExercises();
+    {
+        // Pedestrian: no hidden value nor truth before Reveal (the report does not run the
+        // solve the student has not run); the Exercise section with the task, the answer and,
+        // after Check, its grade and the score; the truth only once revealed.
+        const core::Exercise& e = exerciseNamed(all, "test M6 from the throw distance");
+        ui::MainWindow window;
+        window.resize(1366, 738);
+        window.show();
+        QString error;
+        QVERIFY(ui::startStudentMode(&window, window.document(), e, &error));
+        auto* panel = window.findChild<ui::TaskPanel*>();
+        const auto noSecret = [&e](const QByteArray& text) {
+            for (const Secret& s : secretsOf(e))
+                QVERIFY2(foundForm(text, s.si, s.dimension).isEmpty(), s.what.c_str());
+        };
+        QByteArray text = reportText(window, dir);
+        QVERIFY(text.contains("Exercise"));
+        QVERIFY(text.simplified().contains(
+            QByteArray::fromStdString(e.spec.tasks[0].question).left(30)));
+        QVERIFY2(text.contains("not answered") && text.contains("not checked"),
+                 text.mid(text.indexOf("\nExercise"), 1500).constData());
+        QVERIFY(text.contains("0 of 1 tasks correct (0 checked)"));
+        noSecret(text);
+        const double expected = core::expectedAnswers(e).at(0);
+        const double answer = expected + 0.6 * e.spec.tasks[0].tolerance.at(expected);
+        panel->answerField(0)->setText(QString::number(core::fromSI(answer, "mph"), 'f', 2) +
+                                       " mph");
+        panel->check(0);
+        text = reportText(window, dir);
+        QVERIFY2(text.contains("correct, within the tolerance"), text.constData());
+        QVERIFY(text.contains("1 of 1 tasks correct (1 checked)"));
+        QVERIFY(!foundForm(text, answer, core::Dimension::Speed).isEmpty());
+        noSecret(text);
+        panel->reveal(0);
+        text = reportText(window, dir);
+        QVERIFY(text.contains("the model's answer"));
+        QVERIFY(!foundForm(text, e.spec.tasks[0].truth->value.si, core::Dimension::Speed)
+                     .isEmpty());
+        while (window.document()->undoStack()->canUndo())
+            window.document()->undoStack()->undo();
+    }
+    {
+        // EDR: while the workspace conceals the results, the report has none of the answers.
+        const core::Exercise& e = exerciseNamed(all, "correcting");
+        const std::vector<double> expected = core::expectedAnswers(e);
+        ui::MainWindow window;
+        window.resize(1366, 738);
+        window.show();
+        QString error;
+        QVERIFY(ui::startStudentMode(&window, window.document(), e, &error));
+        QByteArray text = reportText(window, dir);
+        QVERIFY(text.contains("Exercise"));
+        QVERIFY2(shownAnswer(e, expected, text).isEmpty(), qPrintable(shownAnswer(e, expected, text)));
+        window.edrWorkspace()->computeResults();
+        text = reportText(window, dir);
+        QVERIFY(!shownAnswer(e, expected, text).isEmpty());
     }
 }
 

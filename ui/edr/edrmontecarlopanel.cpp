@@ -311,20 +311,50 @@ void EdrMonteCarloPanel::showRecorder()
                                                   core::SpeedStyle::Road);
         }
         m_histograms[i]->setData(d, u);
+        std::vector<render::ReferenceMark> marks;
+        for (const Reference& r : m_marks)
+            if (r.chart == i && k >= 0 && QString::fromStdString(r.recorder) == m_recorder->itemText(k))
+                marks.push_back(r.mark);
+        m_histograms[i]->setReferenceMarks(std::move(marks));
     }
+}
+
+void EdrMonteCarloPanel::setReferenceMarks(std::vector<Reference> marks)
+{
+    m_marks = std::move(marks);
+    showRecorder();
+    showSummary();
+}
+
+void EdrMonteCarloPanel::setConcealed(bool concealed)
+{
+    m_concealed = concealed;
+    if (concealed && !m_result && !m_running)
+        m_status->setText(tr("Exercise: run the Monte Carlo (or compute the results) to see "
+                             "the recorders' estimates."));
+    showSummary();
 }
 
 void EdrMonteCarloPanel::showSummary()
 {
-    const core::EdrAnalysis& live = m_doc->edrAnalysis();
     const core::UnitSystem u = m_doc->unitSystem();
     m_reference->setSuffix(QLatin1Char(' ') +
                            render::unitLabel(core::Dimension::Speed, u, core::SpeedStyle::Road));
+    if (m_concealed) {
+        m_summary->setData({}, u);
+        return;
+    }
+    const core::EdrAnalysis& live = m_doc->edrAnalysis();
     render::EdrSummaryData data = render::EdrSummaryData::fromAnalysis(live, m_result.get());
     if (m_referenceBox->isChecked())
         data.reference = render::fromDisplay(m_reference->value(), core::Dimension::Speed, u,
                                              core::SpeedStyle::Road);
     m_summary->setData(data, u);
+    std::vector<render::ReferenceMark> marks;
+    for (const Reference& r : m_marks)
+        if (r.chart == 3)
+            marks.push_back(r.mark);
+    m_summary->setReferenceMarks(std::move(marks));
 }
 
 } // namespace trajecta::ui

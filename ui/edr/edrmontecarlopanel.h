@@ -19,6 +19,7 @@
 #include <atomic>
 #include <memory>
 #include <string>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -66,6 +67,20 @@ public:
     QComboBox* recorderBox() const { return m_recorder; }
     HistogramView* histogram(int k) const { return m_histograms[static_cast<size_t>(k)]; }
     EdrSummaryView* summaryView() const { return m_summary; }
+    /// Student mode (docs/exercises.md): concealed, the summary chart does not show the
+    /// recorders' estimates until the student computes them or runs the Monte Carlo.
+    void setConcealed(bool concealed);
+    bool isConcealed() const { return m_concealed; }
+    /// A value marked on a chart (a revealed exercise task, render/referencemark.h): on the
+    /// histogram `chart` (0 Δv_x^CG, 1 Δv_y^CG, 2 closing speed) while `recorder`'s are
+    /// shown, or (chart 3) on the summary chart.
+    struct Reference {
+        std::string recorder;
+        int chart = 0;
+        render::ReferenceMark mark;
+    };
+    void setReferenceMarks(std::vector<Reference> marks);
+    const std::vector<Reference>& referenceMarks() const { return m_marks; }
 
 signals:
     void finished(std::shared_ptr<const trajecta::core::EdrAnalysis> analysis);
@@ -102,6 +117,8 @@ private:
     quint64 m_edit = 0;          ///< counts the EDR edits, to tell a stale result
     std::string m_runInputs;     ///< the case the last run sampled, known values left out
     bool m_showingKnown = false; ///< showKnown() is filling the fields
+    bool m_concealed = false;
+    std::vector<Reference> m_marks;
 };
 
 } // namespace trajecta::ui

@@ -11,6 +11,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
+#include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -43,10 +44,26 @@ EdrResultsPanel::EdrResultsPanel(CaseDocument* doc, QWidget* parent) : QWidget(p
     m_diagnostics->setObjectName(QStringLiteral("EdrDiagnostics"));
     m_diagnostics->setWordWrap(true);
     m_diagnostics->setAccessibleName(tr("EDR warnings"));
+    // Student mode: in place of the results, what to do to see them.
+    m_concealedPage = new QWidget;
+    m_concealedPage->setObjectName(QStringLiteral("EdrResultsConcealed"));
+    auto* note = new QLabel(tr("Exercise: the results are not shown until you compute them. "
+                               "Set up the recorders and vehicles, then compute."));
+    note->setWordWrap(true);
+    m_compute = new QPushButton(tr("Compute Results"));
+    m_compute->setObjectName(QStringLiteral("ComputeEdrResults"));
+    auto* page = new QVBoxLayout(m_concealedPage);
+    page->addWidget(note);
+    page->addWidget(m_compute, 0, Qt::AlignLeft);
+    page->addStretch();
+    m_concealedPage->hide();
+    connect(m_compute, &QPushButton::clicked, this, &EdrResultsPanel::computeRequested);
+    m_warningsLabel = new QLabel(tr("Warnings and notes (as trajecta-cli run reports them)"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(m_concealedPage, 1);
     layout->addWidget(m_table, 3);
-    layout->addWidget(new QLabel(tr("Warnings and notes (as trajecta-cli run reports them)")));
+    layout->addWidget(m_warningsLabel);
     layout->addWidget(m_diagnostics, 2);
     const auto edited = [this] {
         m_montecarlo.reset();
@@ -64,8 +81,26 @@ void EdrResultsPanel::setMonteCarlo(std::shared_ptr<const core::EdrAnalysis> ana
     refresh();
 }
 
+void EdrResultsPanel::setConcealed(bool concealed)
+{
+    m_concealed = concealed;
+    m_concealedPage->setVisible(concealed);
+    for (QWidget* w : {static_cast<QWidget*>(m_table), static_cast<QWidget*>(m_warningsLabel),
+                       static_cast<QWidget*>(m_diagnostics)})
+        w->setVisible(!concealed);
+    refresh();
+}
+
 void EdrResultsPanel::refresh()
 {
+    if (m_concealed) {
+        // Nothing of the analysis is held, shown or not.
+        m_table->clear();
+        m_table->setRowCount(0);
+        m_table->setColumnCount(0);
+        m_diagnostics->clear();
+        return;
+    }
     const core::EdrAnalysis& a = m_doc->edrAnalysis();
     const core::UnitSystem u = m_doc->unitSystem();
     const auto speed = [u](double si) { return render::formatDisplay(si, D::Speed, u, 2, kRoad); };

@@ -16,7 +16,9 @@
 
 #include <memory>
 
+class QLabel;
 class QListWidget;
+class QPushButton;
 class QTableWidget;
 
 namespace trajecta::ui {
@@ -32,6 +34,15 @@ public:
     QListWidget* diagnosticsList() const { return m_diagnostics; }
     /// Shows the Monte Carlo ranges of `analysis` (of the case as it is); nullptr clears them.
     void setMonteCarlo(std::shared_ptr<const core::EdrAnalysis> analysis);
+    /// Student mode (docs/exercises.md): concealed, the panel shows no result and no
+    /// finding, only a Compute Results button, until the student computes them.
+    void setConcealed(bool concealed);
+    bool isConcealed() const { return m_concealed; }
+    QPushButton* computeButton() const { return m_compute; }
+
+signals:
+    /// The student asked for the results (Compute Results).
+    void computeRequested();
 
 public slots:
     void refresh();
@@ -41,6 +52,10 @@ private:
     QTableWidget* m_table;
     QListWidget* m_diagnostics;
     std::shared_ptr<const core::EdrAnalysis> m_montecarlo;
+    QWidget* m_concealedPage;
+    QLabel* m_warningsLabel;
+    QPushButton* m_compute;
+    bool m_concealed = false;
 };
 
 } // namespace trajecta::ui

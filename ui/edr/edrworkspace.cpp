@@ -18,6 +18,7 @@
 #include <QLabel>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 namespace trajecta::ui {
@@ -91,8 +92,32 @@ EdrWorkspace::EdrWorkspace(CaseDocument* doc, QWidget* parent) : QMainWindow(par
     connect(m_doc, &CaseDocument::caseReset, this, [this] {
         setVehicle(0);
         selectRecorder(0);
+        // A case opened (its undo stack empty) is concealed anew in student mode; an undo of
+        // many changes (also a reset) leaves the student's computed results shown.
+        if (m_doc->undoStack()->count() == 0 || !m_doc->isStudentMode())
+            setConcealed(m_doc->isStudentMode());
+    });
+    connect(m_results, &EdrResultsPanel::computeRequested, this, &EdrWorkspace::computeResults);
+    // The student ran the analysis: its results are theirs to see.
+    connect(m_montecarlo, &EdrMonteCarloPanel::finished, this, [this] {
+        if (m_montecarlo->result())
+            computeResults();
     });
     selectRecorder(0);
+    setConcealed(m_doc->isStudentMode());
+}
+
+void EdrWorkspace::setConcealed(bool concealed)
+{
+    m_concealed = concealed;
+    m_results->setConcealed(concealed);
+    m_montecarlo->setConcealed(concealed);
+}
+
+void EdrWorkspace::computeResults()
+{
+    if (m_concealed)
+        setConcealed(false);
 }
 
 QDockWidget* EdrWorkspace::dock(const QString& title, const QString& name, QWidget* w,
@@ -128,6 +153,7 @@ void EdrWorkspace::importPulse(int recorder)
         return;
     PulseImportDialog dialog(edr->recorders[static_cast<size_t>(recorder)].recorder,
                              m_doc->unitSystem(), this);
+    dialog.setConcealAutomaticEnd(m_concealed);
     if (dialog.exec() != QDialog::Accepted || !dialog.pulse())
         return;
     core::EdrCase c = *m_doc->edr();

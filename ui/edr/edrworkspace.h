@@ -43,6 +43,13 @@ public:
     void importPulse(int recorder);
     /// Brings a dock to the front: "vehicles", "recorders", "settings", "results", "montecarlo".
     bool raisePanel(const QString& name);
+    /// Student mode (docs/exercises.md): an exercise's EDR results are the answers its tasks
+    /// ask for, so in a student's case the results, warnings and summary chart stay concealed
+    /// until the student computes them (Compute Results, or Run Monte Carlo). A new case
+    /// conceals them again.
+    bool isConcealed() const { return m_concealed; }
+    /// Shows the results (what Compute Results does).
+    void computeResults();
 
 private:
     QDockWidget* dock(const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea a);
@@ -56,6 +63,8 @@ private:
     EdrEditorPanel* m_vehicles;
     EdrEditorPanel* m_recorders;
     EdrEditorPanel* m_settings;
+    bool m_concealed = false;
+    void setConcealed(bool concealed);
 };
 
 } // namespace trajecta::ui

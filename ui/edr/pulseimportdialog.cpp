@@ -369,7 +369,8 @@ void PulseImportDialog::readPulse()
     m_buttons->button(QDialogButtonBox::Ok)->setEnabled(m_pulse.has_value());
     m_plot->setPulse(m_pulse, m_units);
     if (m_pulse)
-        m_plot->setEndIndex(m_pulse->automaticEndIndex());
+        m_plot->setEndIndex(m_concealEnd ? m_pulse->samples().size() - 1
+                                         : m_pulse->automaticEndIndex());
     showEnd();
 }
 
@@ -405,11 +406,19 @@ void PulseImportDialog::showEnd()
     m_reading->setText(
         tr("At %1 ms (%2): recorder axes (%3, %4); mounting yaw %5%6 gives vehicle axes (%7, %8).")
             .arg(m_pulse->samples()[end].time * 1000.0, 0, 'f', 0)
-            .arg(endOverridden() ? tr("set by hand") : tr("the automatic end"))
+            .arg(m_concealEnd      ? tr("your choice")
+                 : endOverridden() ? tr("set by hand")
+                                   : tr("the automatic end"))
             .arg(speed(rec.x), speed(rec.y),
                  render::formatDisplay(m_recorder.mounting.yawSI(), D::Angle, m_units, 1),
                  m_recorder.mounting.mirrored ? tr(", upside down") : QString(), speed(veh.x),
                  speed(veh.y)));
+    if (m_concealEnd) {
+        // The warnings on an end name the times where the reading levels off: the answer.
+        m_warnings->addItem(tr("Exercise: the pulse warnings are shown with the results "
+                               "(Compute Results in the EDR results)."));
+        return;
+    }
     for (const core::Diagnostic& d : m_pulse->diagnostics(end, "/pulse"))
         m_warnings->addItem(diagnosticMessage(d, m_units));
     if (m_warnings->count() == 0)

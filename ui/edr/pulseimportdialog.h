@@ -79,6 +79,10 @@ public:
     std::size_t endIndex() const;
     /// True when the user moved the marker off the automatic end.
     bool endOverridden() const;
+    /// Student mode, results concealed (docs/exercises.md): the marker starts at the last
+    /// sample, not at the automatic end, which is an exercise's answer; the student picks
+    /// the end. Set before the table is read.
+    void setConcealAutomaticEnd(bool conceal) { m_concealEnd = conceal; }
     /// The message of a bad table ("" when good).
     QString errorText() const;
     QComboBox* columnBox(int k) const { return m_columnBoxes[static_cast<size_t>(k)]; }
@@ -110,6 +114,7 @@ private:
     std::optional<core::EdrPulseColumns> m_columns;
     std::optional<core::EdrPulse> m_pulse;
     QString m_errorText;
+    bool m_concealEnd = false;
 };
 
 } // namespace trajecta::ui

@@ -136,6 +136,7 @@ struct ReportWriter::Impl {
 
     void titleBlock(ReportLayout& l) const;
     void summary(ReportLayout& l) const;
+    void exercise(ReportLayout& l) const;
     void layout(ReportLayout& l) const;
 };
 
@@ -184,6 +185,28 @@ void ReportWriter::Impl::summary(ReportLayout& l) const
                 ReportLayout::font(8.5, false, true), 4, QColor(0x33, 0x33, 0x33));
 }
 
+void ReportWriter::Impl::exercise(ReportLayout& l) const
+{
+    // The student's work, worded by the core (core::exerciseReport): the expected answers
+    // and truths only of the tasks the student revealed.
+    const core::ExerciseReport& e = *options.exercise;
+    l.heading(tr("Exercise"));
+    l.paragraph(qs(e.brief));
+    ReportTable t;
+    t.header = {tr("Task"), tr("Question"), tr("Answer"), tr("Grade"), tr("Expected"),
+                tr("Measured truth")};
+    t.weights = {0.5, 2.4, 1.3, 1.4, 1.2, 1.8};
+    for (std::size_t i = 0; i < e.tasks.size(); ++i) {
+        const core::ExerciseTaskReport& task = e.tasks[i];
+        const QString none = QStringLiteral("\u2014");
+        t.rows.push_back({QString::number(i + 1), qs(task.question), qs(task.answer),
+                          qs(task.grade), task.expected.empty() ? none : qs(task.expected),
+                          task.truth.empty() ? none : qs(task.truth)});
+    }
+    l.table(t);
+    l.paragraph(tr("Score: %1").arg(qs(e.score)));
+}
+
 void ReportWriter::Impl::layout(ReportLayout& l) const
 {
     l.setFigureOffset(options.testFigureOffsetMm);
@@ -194,6 +217,8 @@ void ReportWriter::Impl::layout(ReportLayout& l) const
         l.heading(tr("Notes"));
         l.paragraph(qs(c.notes));
     }
+    if (options.exercise)
+        exercise(l);
     if (pedestrian)
         pedestrian->write(l);
     if (edr)

@@ -14,6 +14,7 @@
 
 #include "analysis/caseanalysis.h"
 #include "casefile/casefile.h"
+#include "exercise/exercise.h"
 #include "output/runoptions.h"
 #include "report/reportlayout.h"
 
@@ -44,6 +45,10 @@ struct ReportOptions {
     /// Test only: every figure drawn this many millimetres right of its place (the
     /// golden-page test's deliberately moved figure). 0 in every real report.
     double testFigureOffsetMm = 0.0;
+    /// A student's work on the exercise of the case (student mode, docs/exercises.md): the
+    /// report gets an Exercise section with the brief, each task, the answer, the grade once
+    /// checked, and the expected answer and truth of the tasks revealed.
+    std::optional<core::ExerciseReport> exercise;
 };
 
 /// Letter for the locales that use it (US, Canada, Mexico, ...), A4 elsewhere.

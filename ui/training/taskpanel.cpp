@@ -4,8 +4,10 @@
 #include "training/taskpanel.h"
 
 #include "document/filesafety.h"
+#include "edr/edrmontecarlopanel.h"
 #include "exercise/exercisejson.h"
 #include "units/units.h"
+#include "views/throwplot.h"
 
 #include <QFile>
 #include <QFileDialog>
@@ -76,7 +78,94 @@ TaskPanel::TaskPanel(core::Exercise exercise, QWidget* parent)
     connect(exportButton, &QPushButton::clicked, this, &TaskPanel::exportScoreDialog);
     bottom->addWidget(exportButton);
     outer->addLayout(bottom);
+    m_revealed.assign(m_tasks.size(), false);
+    m_checked.assign(m_tasks.size(), std::nullopt);
+    connect(this, &TaskPanel::revealed, this, &TaskPanel::markRevealed);
     updateScore();
+}
+
+TaskPanel::~TaskPanel()
+{
+    clearMarks();
+}
+
+core::ExerciseReport TaskPanel::report() const
+{
+    std::vector<core::ExerciseTaskWork> work;
+    for (std::size_t i = 0; i < m_tasks.size(); ++i) {
+        core::ExerciseTaskWork w;
+        w.checked = m_checked[i].has_value();
+        w.answer = w.checked ? m_checked[i] : readAnswer(static_cast<int>(i), nullptr);
+        w.revealed = m_revealed[i];
+        if (m_expected && (w.checked || w.revealed))
+            w.expected = m_expected->at(i);
+        work.push_back(w);
+    }
+    return core::exerciseReport(m_exercise, work, m_exercise.c.units);
+}
+
+bool TaskPanel::isRevealed(int index) const
+{
+    return m_revealed.at(static_cast<std::size_t>(index));
+}
+
+void TaskPanel::clearMarks()
+{
+    for (const QPointer<FigureView>& v : m_markedViews)
+        if (v)
+            v->setReferenceMarks({});
+    m_markedViews.clear();
+    if (m_markedEdr)
+        m_markedEdr->setReferenceMarks({});
+    m_markedEdr.clear();
+}
+
+void TaskPanel::markRevealed()
+{
+    const std::vector<double>* exp = expected();
+    QWidget* win = window();
+    if (!exp || !win || win == this)
+        return;
+    clearMarks();
+    using Mark = render::ReferenceMark;
+    std::vector<Mark> speeds;
+    std::vector<EdrMonteCarloPanel::Reference> edr;
+    for (std::size_t i = 0; i < m_tasks.size(); ++i) {
+        if (!m_revealed[i])
+            continue;
+        const core::ExerciseTask& t = m_exercise.spec.tasks[i];
+        const int n = static_cast<int>(i) + 1;
+        std::vector<Mark> marks{{Mark::Kind::Expected, exp->at(i),
+                                 tr("Task %1: expected %2").arg(n).arg(formatted(n - 1, exp->at(i)))}};
+        if (t.truth)
+            marks.push_back({Mark::Kind::Truth, t.truth->value.si,
+                             tr("Task %1: measured %2")
+                                 .arg(n)
+                                 .arg(formatted(n - 1, t.truth->value.si))});
+        if (t.ask.kind == core::ExerciseAsk::Kind::Edr) {
+            const int chart = t.ask.name == "dv_cg_x"         ? 0
+                              : t.ask.name == "dv_cg_y"       ? 1
+                              : t.ask.name == "closing_speed" ? 2
+                              : t.ask.name == "dv_cg"         ? 3
+                                                              : -1;
+            if (chart >= 0)
+                for (Mark& m : marks) {
+                    if (chart == 3)
+                        m.label += QStringLiteral(" (%1)").arg(QString::fromStdString(t.ask.recorder));
+                    edr.push_back({t.ask.recorder, chart, m});
+                }
+        } else if (t.ask.dimension == core::Dimension::Speed) {
+            speeds.insert(speeds.end(), marks.begin(), marks.end());
+        }
+    }
+    for (ThrowPlot* plot : win->findChildren<ThrowPlot*>()) {
+        plot->setReferenceMarks(speeds);
+        m_markedViews.emplace_back(plot);
+    }
+    if (auto* mc = win->findChild<EdrMonteCarloPanel*>()) {
+        mc->setReferenceMarks(edr);
+        m_markedEdr = mc;
+    }
 }
 
 QLineEdit* TaskPanel::answerField(int index) const
@@ -140,6 +229,7 @@ void TaskPanel::check(int index)
     }
     const core::ExerciseGrade g = core::gradeExercise(
         m_exercise, {{m_exercise.spec.tasks[static_cast<std::size_t>(index)].id, *answer}}, *exp);
+    m_checked.at(static_cast<std::size_t>(index)) = *answer;
     w.feedback->setText(
         g.tasks.at(static_cast<std::size_t>(index)).correct
             ? tr("Correct.")
@@ -180,6 +270,7 @@ void TaskPanel::reveal(int index)
     if (!t.explanation.empty())
         lines << QString::fromStdString(t.explanation);
     w.feedback->setText(lines.join('\n'));
+    m_revealed.at(static_cast<std::size_t>(index)) = true;
     emit revealed(index, value);
 }
 

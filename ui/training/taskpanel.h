@@ -11,6 +11,7 @@
 
 #include "exercise/exercise.h"
 
+#include <QPointer>
 #include <QWidget>
 
 #include <optional>
@@ -22,10 +23,15 @@ class QPushButton;
 
 namespace trajecta::ui {
 
+class EdrMonteCarloPanel;
+class FigureView;
+
 class TaskPanel : public QWidget {
     Q_OBJECT
 public:
     explicit TaskPanel(core::Exercise exercise, QWidget* parent = nullptr);
+    /// Takes its marks off the window's plots.
+    ~TaskPanel() override;
 
     const core::Exercise& exercise() const { return m_exercise; }
     /// The current grade of the answers typed so far (an unreadable answer is unanswered).
@@ -39,6 +45,12 @@ public:
     void reveal(int index);
     QLineEdit* answerField(int index) const;
     QLabel* feedback(int index) const;
+    /// True once task `index` was revealed.
+    bool isRevealed(int index) const;
+    /// The work as a report prints it (core::exerciseReport): each task's answer (the one
+    /// last checked, else as typed), its grade once checked, and the expected answer and
+    /// truth only of the tasks revealed.
+    core::ExerciseReport report() const;
 
 signals:
     /// A task's expected answer was revealed (the window may mark it on its plots).
@@ -57,6 +69,11 @@ private:
     std::optional<double> readAnswer(int index, QString* error) const;
     QString formatted(int index, double si) const;
     void updateScore();
+    /// Marks every revealed task's expected answer and truth on the plots of the window
+    /// that holds the panel (revealed()): a speed on the throw plot, an EDR result on the
+    /// Monte Carlo panel's histogram or summary chart of its recorder.
+    void markRevealed();
+    void clearMarks();
     void exportScoreDialog();
 
     core::Exercise m_exercise;
@@ -64,6 +81,10 @@ private:
     QString m_gradeError;
     std::vector<TaskWidgets> m_tasks;
     QLabel* m_score = nullptr;
+    std::vector<bool> m_revealed;
+    std::vector<std::optional<double>> m_checked; ///< SI, the answer last checked
+    std::vector<QPointer<FigureView>> m_markedViews;
+    QPointer<EdrMonteCarloPanel> m_markedEdr;
 };
 
 } // namespace trajecta::ui

@@ -35,6 +35,14 @@ void FigureView::layoutFigure()
     m_figure->setSize(size(), logicalDpiY() / 72.0);
 }
 
+void FigureView::setReferenceMarks(std::vector<render::ReferenceMark> marks)
+{
+    if (marks == m_figure->referenceMarks())
+        return;
+    m_figure->setReferenceMarks(std::move(marks));
+    update();
+}
+
 void FigureView::paintEvent(QPaintEvent*)
 {
     QPainter p(this);

@@ -14,6 +14,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <vector>
 
 namespace trajecta::ui {
 
@@ -33,6 +34,9 @@ public:
     bool exportFigure(const QString& path, QString* error = nullptr);
     /// Asks for a file name and exports (the view's context menu).
     void exportFigureInteractively();
+    /// Marks values across the figure's plot (a revealed exercise task's expected answer
+    /// and truth, render/referencemark.h); an empty list removes them.
+    void setReferenceMarks(std::vector<render::ReferenceMark> marks);
 
 signals:
     /// The values under the cursor, in the display units.
