@@ -457,27 +457,7 @@ ordered_json toOrdered(const Quantity& q)
 /// An uncertain quantity with "value" first, as users write it.
 ordered_json toOrdered(const UncertainQuantity& q)
 {
-    if (q.distribution == Distribution::None)
-        return toOrdered(q.value);
-    ordered_json o = ordered_json::object();
-    o["value"] = toOrdered(q.value);
-    switch (q.distribution) {
-    case Distribution::None:
-        break;
-    case Distribution::PlusMinus:
-        o["pm"] = toOrdered(q.pm);
-        break;
-    case Distribution::Range:
-        o["range"] = ordered_json::array({toOrdered(q.lo), toOrdered(q.hi)});
-        break;
-    case Distribution::Relative:
-        o["rel"] = q.rel;
-        break;
-    case Distribution::Normal:
-        o["sd"] = toOrdered(q.sd);
-        break;
-    }
-    return o;
+    return toOrderedJson(q, [](const Quantity& x) { return toOrdered(x); });
 }
 
 ordered_json toOrdered(const std::pair<Quantity, Quantity>& iv)

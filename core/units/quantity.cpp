@@ -107,25 +107,32 @@ nlohmann::ordered_json toOrderedJson(const Quantity& q)
 
 nlohmann::ordered_json toOrderedJson(const UncertainQuantity& q)
 {
+    return toOrderedJson(q, [](const Quantity& x) { return toOrderedJson(x); });
+}
+
+nlohmann::ordered_json
+toOrderedJson(const UncertainQuantity& q,
+              const std::function<nlohmann::ordered_json(const Quantity&)>& each)
+{
     using nlohmann::ordered_json;
     if (q.distribution == Distribution::None)
-        return toOrderedJson(q.value);
+        return each(q.value);
     ordered_json o = ordered_json::object();
-    o["value"] = toOrderedJson(q.value);
+    o["value"] = each(q.value);
     switch (q.distribution) {
     case Distribution::None:
         break;
     case Distribution::PlusMinus:
-        o["pm"] = toOrderedJson(q.pm);
+        o["pm"] = each(q.pm);
         break;
     case Distribution::Range:
-        o["range"] = ordered_json::array({toOrderedJson(q.lo), toOrderedJson(q.hi)});
+        o["range"] = ordered_json::array({each(q.lo), each(q.hi)});
         break;
     case Distribution::Relative:
         o["rel"] = q.rel;
         break;
     case Distribution::Normal:
-        o["sd"] = toOrderedJson(q.sd);
+        o["sd"] = each(q.sd);
         break;
     }
     return o;

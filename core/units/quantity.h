@@ -11,6 +11,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -67,5 +68,9 @@ nlohmann::json toJson(const Quantity& q);
 /// order value, pm / range / rel / sd).
 nlohmann::ordered_json toOrderedJson(const UncertainQuantity& q);
 nlohmann::ordered_json toOrderedJson(const Quantity& q);
+/// The same shape with each quantity written by `each` (the case writer's rounding one).
+nlohmann::ordered_json
+toOrderedJson(const UncertainQuantity& q,
+              const std::function<nlohmann::ordered_json(const Quantity&)>& each);
 
 } // namespace trajecta::core
