@@ -1898,7 +1898,7 @@
     <name>trajecta::ui::EdrMonteCarloPanel</name>
     <message>
         <source>Exercise: run the Monte Carlo (or compute the results) to see the recorders&apos; estimates.</source>
-        <translation>Übung: Starten Sie die Monte-Carlo-Simulation (oder berechnen Sie die Ergebnisse), um die Schätzungen der Aufzeichner zu sehen.</translation>
+        <translation>Übung: Starten Sie die Monte-Carlo-Simulation (oder berechnen Sie die Ergebnisse), um die Schätzungen der Rekorder zu sehen.</translation>
     </message>
     <message>
         <location filename="../ui/edr/edrmontecarlopanel.cpp" line="+50"/>
@@ -1989,7 +1989,7 @@
     <name>trajecta::ui::EdrResultsPanel</name>
     <message>
         <source>Exercise: the results are not shown until you compute them. Set up the recorders and vehicles, then compute.</source>
-        <translation>Übung: Die Ergebnisse erscheinen erst, wenn Sie sie berechnen. Richten Sie Aufzeichner und Fahrzeuge ein, dann berechnen Sie.</translation>
+        <translation>Übung: Die Ergebnisse erscheinen erst, wenn Sie sie berechnen. Richten Sie Rekorder und Fahrzeuge ein, dann berechnen Sie.</translation>
     </message>
     <message>
         <source>Compute Results</source>
