@@ -17,6 +17,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QGroupBox>
@@ -31,6 +32,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -102,6 +104,8 @@ private slots:
     void refusals_data();
     void refusals();
     void galleryThumbnails();
+    void editsAnExercise_data();
+    void editsAnExercise();
 };
 
 // M6 with fp and mu hidden (both free in the case's fit): a task on an input, one on an
@@ -426,6 +430,57 @@ void TestSaveExercise::galleryThumbnails()
                          qPrintable(QString::fromStdString(e.spec.title + ": " + s.what + ": ") +
                                     found));
             }
+        }
+    }
+}
+
+void TestSaveExercise::editsAnExercise_data()
+{
+    QTest::addColumn<QString>("file");
+    const QDir dir(QStringLiteral(TRAJECTA_SOURCE_DIR "/resources/exercises"));
+    for (const QString& name : dir.entryList({"*.trajecta.json"}, QDir::Files, QDir::Name))
+        QTest::newRow(qPrintable(name)) << dir.filePath(name);
+}
+
+// A trainer's copy opened in the dialog starts with its block: saved unchanged, the core
+// reads back the same exercise (every task's ask, unit, tolerance, hints, explanation and
+// truth), so that a trainer can edit a gallery exercise instead of starting over.
+void TestSaveExercise::editsAnExercise()
+{
+    QFETCH(QString, file);
+    const core::Exercise original = core::readExerciseFile(file.toStdString());
+    ui::SaveExerciseDialog dialog(original.c);
+    QCOMPARE(dialog.taskCount(), static_cast<int>(original.spec.tasks.size()));
+    QString error;
+    const std::optional<core::Exercise> e = dialog.exercise(&error);
+    QVERIFY2(e, qPrintable(error));
+    const core::ExerciseSpec& a = e->spec;
+    const core::ExerciseSpec& b = original.spec;
+    QCOMPARE(a.brief, b.brief);
+    QCOMPARE(a.topic, b.topic);
+    QCOMPARE(a.level, b.level);
+    std::vector<std::string> ha = a.hidden, hb = b.hidden;
+    std::sort(ha.begin(), ha.end());
+    std::sort(hb.begin(), hb.end());
+    QCOMPARE(ha, hb);
+    for (std::size_t i = 0; i < b.tasks.size(); ++i) {
+        const core::ExerciseTask& x = a.tasks[i];
+        const core::ExerciseTask& y = b.tasks[i];
+        QCOMPARE(x.id, y.id);
+        QCOMPARE(x.question, y.question);
+        QCOMPARE(x.ask.describe(), y.ask.describe());
+        QCOMPARE(core::exerciseTaskUnit(x, e->c.units),
+                 core::exerciseTaskUnit(y, original.c.units));
+        QCOMPARE(x.tolerance.relative, y.tolerance.relative);
+        QVERIFY(std::abs(x.tolerance.value - y.tolerance.value) <=
+                1e-9 * std::abs(y.tolerance.value));
+        QCOMPARE(x.hints, y.hints);
+        QCOMPARE(x.explanation, y.explanation);
+        QCOMPARE(x.truth.has_value(), y.truth.has_value());
+        if (y.truth) {
+            QVERIFY(std::abs(x.truth->value.si - y.truth->value.si) <=
+                    1e-9 * std::abs(y.truth->value.si));
+            QCOMPARE(x.truth->source, y.truth->source);
         }
     }
 }

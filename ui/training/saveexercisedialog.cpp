@@ -311,6 +311,49 @@ core::ExerciseTask ExerciseTaskEditor::task() const
     return t;
 }
 
+void ExerciseTaskEditor::setTask(const core::ExerciseTask& t)
+{
+    using K = core::ExerciseAsk::Kind;
+    const char* kind = t.ask.kind == K::Output        ? "output"
+                       : t.ask.kind == K::TypeOne     ? "type_one"
+                       : t.ask.kind == K::Skid        ? "skid"
+                       : t.ask.kind == K::Uncertainty ? "uncertainty"
+                       : t.ask.kind == K::Edr         ? "edr"
+                                                      : "input";
+    const auto select = [](QComboBox* box, const QString& data) {
+        const int i = box->findData(data);
+        if (i >= 0)
+            box->setCurrentIndex(i);
+    };
+    m_id->setText(qs(t.id));
+    m_question->setPlainText(qs(t.question));
+    select(m_kind, QString::fromLatin1(kind));
+    select(m_name, qs(t.ask.name));
+    select(m_recorder, qs(t.ask.recorder));
+    select(m_percentile, qs(t.ask.percentile));
+    fillUnits();
+    if (!t.unit.empty())
+        select(m_unit, qs(t.unit));
+    select(m_tolMode, t.tolerance.relative ? "relative" : "absolute");
+    if (t.tolerance.relative) {
+        m_tolValue->setValue(t.tolerance.value * 100.0);
+    } else {
+        select(m_tolUnit, qs(t.tolerance.absolute.unit));
+        m_tolValue->setValue(core::fromSI(t.tolerance.absolute.si, t.tolerance.absolute.unit));
+    }
+    QStringList hints;
+    for (const std::string& h : t.hints)
+        hints << qs(h);
+    m_hints->setPlainText(hints.join('\n'));
+    m_explanation->setPlainText(qs(t.explanation));
+    m_truth->setChecked(t.truth.has_value());
+    if (t.truth) {
+        select(m_truthUnit, qs(t.truth->value.unit));
+        m_truthValue->setValue(core::fromSI(t.truth->value.si, t.truth->value.unit));
+        m_truthSource->setText(qs(t.truth->source));
+    }
+}
+
 // ---- the dialog ---------------------------------------------------------------------------
 
 SaveExerciseDialog::SaveExerciseDialog(core::Case c, QWidget* parent)
@@ -430,6 +473,38 @@ SaveExerciseDialog::SaveExerciseDialog(core::Case c, QWidget* parent)
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     outer->addWidget(buttons);
     resize(980, 640);
+
+    // A trainer's copy of an exercise: its block, to edit.
+    if (!m_case.exercise.empty() && !core::isStudentCase(m_case)) {
+        try {
+            setSpec(core::readExercise(core::writeCase(m_case), m_case.title, m_case.baseDir).spec);
+        } catch (const std::exception&) {
+            // A block the core refuses starts empty; Save names its problems.
+        }
+    }
+}
+
+void SaveExerciseDialog::setSpec(const core::ExerciseSpec& s)
+{
+    m_brief->setPlainText(qs(s.brief));
+    if (const int i = m_topic->findData(qs(s.topic)); i >= 0)
+        m_topic->setCurrentIndex(i);
+    if (const int i = m_level->findData(qs(s.level)); i >= 0)
+        m_level->setCurrentIndex(i);
+    for (int i = 0; i < m_hidden->count(); ++i) {
+        QListWidgetItem* item = m_hidden->item(i);
+        item->setCheckState(s.isHidden(item->data(Qt::UserRole).toString().toStdString())
+                                ? Qt::Checked
+                                : Qt::Unchecked);
+    }
+    while (taskCount() > 0) {
+        m_tasks->setCurrentRow(0);
+        removeTask();
+    }
+    for (const core::ExerciseTask& t : s.tasks)
+        addTask()->setTask(t);
+    if (taskCount() > 0)
+        m_tasks->setCurrentRow(0);
 }
 
 ExerciseTaskEditor* SaveExerciseDialog::addTask()

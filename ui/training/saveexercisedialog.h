@@ -42,6 +42,8 @@ public:
 
     /// The task as entered (the core checks it).
     core::ExerciseTask task() const;
+    /// Shows `t` (a task of an exercise read by the core) for editing.
+    void setTask(const core::ExerciseTask& t);
 
     QLineEdit* id() const { return m_id; }
     QPlainTextEdit* question() const { return m_question; }
@@ -101,7 +103,10 @@ class SaveExerciseDialog : public QDialog {
     Q_OBJECT
 public:
     /// `c`: the case to turn into an exercise (a trainer's case: not a student's copy).
+    /// A trainer's copy of an exercise starts with its block, to be edited.
     explicit SaveExerciseDialog(core::Case c, QWidget* parent = nullptr);
+    /// Shows the exercise block `s` for editing (the hidden inputs checked, its tasks).
+    void setSpec(const core::ExerciseSpec& s);
 
     QPlainTextEdit* brief() const { return m_brief; }
     /// The case's notes, which the student's copy keeps as written: the trainer takes the
