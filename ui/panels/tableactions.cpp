@@ -282,10 +282,16 @@ public:
                     x = w[k];
                 out[k] = static_cast<int>(std::floor(x));
             }
-            // What is left over goes to the widest column, so the table ends at its edge.
+            // What is left over is shared by width, so that the table ends at its edge.
             if (sumFull < space && !out.empty()) {
-                const auto wide = std::max_element(f.begin(), f.end()) - f.begin();
-                out[size_t(wide)] += static_cast<int>(space - sumFull);
+                int left = static_cast<int>(space - sumFull);
+                for (size_t k = 0; k < out.size(); ++k) {
+                    const int extra = k + 1 == out.size()
+                                          ? left
+                                          : static_cast<int>((space - sumFull) * f[k] / sumFull);
+                    out[k] += extra;
+                    left -= extra;
+                }
             }
             return out;
         };
