@@ -720,9 +720,9 @@ void TestFinish::caseDetailsAreUndoable()
     QVERIFY(doc->isModified());
     QCOMPARE(doc->details(), after);
     QCOMPARE(QString::fromStdString(doc->caseData().investigator), QStringLiteral("A. Reyes"));
-    QVERIFY(m_window->windowTitle().contains(QStringLiteral("Case 17-0042")) ||
     QCOMPARE(QString::fromStdString(doc->caseData().agency),
              QStringLiteral("County Sheriff's Office"));
+    QVERIFY(m_window->windowTitle().contains(QStringLiteral("Case 17-0042")) ||
             !doc->filePath().isEmpty());
     doc->undoStack()->undo();
     QCOMPARE(doc->details(), before);
