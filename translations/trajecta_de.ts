@@ -636,6 +636,49 @@
     </message>
 </context>
 <context>
+    <name>ExerciseTopic</name>
+    <message>
+        <source>Impact speed from throw distance</source>
+        <translation>Aufprallgeschwindigkeit aus der Wurfweite</translation>
+    </message>
+    <message>
+        <source>Speed from rest-position separation</source>
+        <translation>Geschwindigkeit aus dem Abstand der Endlagen</translation>
+    </message>
+    <message>
+        <source>Fitting to the evidence</source>
+        <translation>Anpassung an die Spuren</translation>
+    </message>
+    <message>
+        <source>Vaulted rider: a lower bound</source>
+        <translation>Überschleuderter Aufsasse: eine Untergrenze</translation>
+    </message>
+    <message>
+        <source>Type I against Type II</source>
+        <translation>Typ I gegen Typ II</translation>
+    </message>
+    <message>
+        <source>EDR: correcting to the CG</source>
+        <translation>EDR: Korrektur auf den Schwerpunkt</translation>
+    </message>
+    <message>
+        <source>EDR: closing speed</source>
+        <translation>EDR: Annäherungsgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>EDR: which recorder to trust</source>
+        <translation>EDR: welchem Rekorder trauen</translation>
+    </message>
+    <message>
+        <source>EDR: the end of the pulse</source>
+        <translation>EDR: das Ende des Pulses</translation>
+    </message>
+    <message>
+        <source>Reading an uncertainty range</source>
+        <translation>Einen Unsicherheitsbereich lesen</translation>
+    </message>
+</context>
+<context>
     <name>Quantity</name>
     <message>
         <location filename="../core/pedestrian/rules.cpp" line="+65"/>

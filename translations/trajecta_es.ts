@@ -636,6 +636,49 @@
     </message>
 </context>
 <context>
+    <name>ExerciseTopic</name>
+    <message>
+        <source>Impact speed from throw distance</source>
+        <translation>Velocidad de impacto a partir de la distancia de proyección</translation>
+    </message>
+    <message>
+        <source>Speed from rest-position separation</source>
+        <translation>Velocidad a partir de la separación de las posiciones finales</translation>
+    </message>
+    <message>
+        <source>Fitting to the evidence</source>
+        <translation>Ajuste a las evidencias</translation>
+    </message>
+    <message>
+        <source>Vaulted rider: a lower bound</source>
+        <translation>Motorista proyectado: un límite inferior</translation>
+    </message>
+    <message>
+        <source>Type I against Type II</source>
+        <translation>Tipo I frente a Tipo II</translation>
+    </message>
+    <message>
+        <source>EDR: correcting to the CG</source>
+        <translation>EDR: corrección al CG</translation>
+    </message>
+    <message>
+        <source>EDR: closing speed</source>
+        <translation>EDR: velocidad de aproximación</translation>
+    </message>
+    <message>
+        <source>EDR: which recorder to trust</source>
+        <translation>EDR: en qué registrador confiar</translation>
+    </message>
+    <message>
+        <source>EDR: the end of the pulse</source>
+        <translation>EDR: el fin del pulso</translation>
+    </message>
+    <message>
+        <source>Reading an uncertainty range</source>
+        <translation>Leer un intervalo de incertidumbre</translation>
+    </message>
+</context>
+<context>
     <name>Quantity</name>
     <message>
         <location filename="../core/pedestrian/rules.cpp" line="65"/>

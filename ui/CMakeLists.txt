@@ -155,13 +155,15 @@ target_link_libraries(trajecta_ui PUBLIC trajecta_ui_training)
 # target is never left out: ui/, the figure layer render/, the program's main() in
 # app/gui/, and the core's diagnostic catalogue, whose English templates are marked with
 # TRAJECTA_TRANSLATE_NOOP (context "Diagnostic", translated by document/diagnostictext.cpp),
-# and the labels of the pedestrian rule table (context "Quantity").
+# the labels of the pedestrian and EDR rule tables (context "Quantity") and the exercise
+# topics (context "ExerciseTopic").
 file(GLOB_RECURSE TRAJECTA_TRANSLATED_SOURCES CONFIGURE_DEPENDS
   "${PROJECT_SOURCE_DIR}/ui/*.cpp" "${PROJECT_SOURCE_DIR}/ui/*.h"
   "${PROJECT_SOURCE_DIR}/render/*.cpp" "${PROJECT_SOURCE_DIR}/render/*.h"
   "${PROJECT_SOURCE_DIR}/app/gui/*.cpp" "${PROJECT_SOURCE_DIR}/app/gui/*.h")
 list(APPEND TRAJECTA_TRANSLATED_SOURCES "${PROJECT_SOURCE_DIR}/core/diagnostics/catalogue.cpp"
-     "${PROJECT_SOURCE_DIR}/core/pedestrian/rules.cpp")
+     "${PROJECT_SOURCE_DIR}/core/pedestrian/rules.cpp" "${PROJECT_SOURCE_DIR}/core/edr/rules.cpp"
+     "${PROJECT_SOURCE_DIR}/core/exercise/exercise.cpp")
 qt_add_translations(trajecta_ui
   TS_FILES "${PROJECT_SOURCE_DIR}/translations/trajecta_de.ts"
            "${PROJECT_SOURCE_DIR}/translations/trajecta_es.ts"

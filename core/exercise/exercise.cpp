@@ -4,6 +4,7 @@
 #include "exercise/exercise.h"
 
 #include "casefile/jsonlimits.h"
+#include "diagnostics/diagnostic.h"
 #include "output/json.h"
 #include "pedestrian/typeone.h"
 #include "units/regularfile.h"
@@ -454,6 +455,28 @@ const std::vector<std::string>& exerciseTopics()
         "throw-distance", "rest-separation",   "fitting",   "rider-vault",   "type-one",
         "edr-cg",         "edr-closing-speed", "edr-trust", "edr-pulse-end", "uncertainty"};
     return topics;
+}
+
+const char* exerciseTopicLabel(std::string_view topic)
+{
+    static const std::pair<const char*, const char*> labels[] = {
+        {"throw-distance", TRAJECTA_TRANSLATE_NOOP("ExerciseTopic",
+                                                   "Impact speed from throw distance")},
+        {"rest-separation", TRAJECTA_TRANSLATE_NOOP("ExerciseTopic",
+                                                    "Speed from rest-position separation")},
+        {"fitting", TRAJECTA_TRANSLATE_NOOP("ExerciseTopic", "Fitting to the evidence")},
+        {"rider-vault", TRAJECTA_TRANSLATE_NOOP("ExerciseTopic", "Vaulted rider: a lower bound")},
+        {"type-one", TRAJECTA_TRANSLATE_NOOP("ExerciseTopic", "Type I against Type II")},
+        {"edr-cg", TRAJECTA_TRANSLATE_NOOP("ExerciseTopic", "EDR: correcting to the CG")},
+        {"edr-closing-speed", TRAJECTA_TRANSLATE_NOOP("ExerciseTopic", "EDR: closing speed")},
+        {"edr-trust", TRAJECTA_TRANSLATE_NOOP("ExerciseTopic", "EDR: which recorder to trust")},
+        {"edr-pulse-end", TRAJECTA_TRANSLATE_NOOP("ExerciseTopic", "EDR: the end of the pulse")},
+        {"uncertainty", TRAJECTA_TRANSLATE_NOOP("ExerciseTopic", "Reading an uncertainty range")},
+    };
+    for (const auto& [key, label] : labels)
+        if (topic == key)
+            return label;
+    return nullptr;
 }
 
 const std::vector<std::string>& exerciseLevels()

@@ -31,6 +31,9 @@ namespace trajecta::core {
 
 /// Topics of the gallery (`exercise.topic`), in the order docs/exercises.md lists them.
 const std::vector<std::string>& exerciseTopics();
+/// A topic's name for people ("Impact speed from throw distance"), in English, marked for
+/// translation in the context "ExerciseTopic"; nullptr for a topic exerciseTopics() lacks.
+const char* exerciseTopicLabel(std::string_view topic);
 /// Levels (`exercise.level`): "introductory", "intermediate", "advanced".
 const std::vector<std::string>& exerciseLevels();
 

@@ -104,8 +104,15 @@ void TestExercise::galleryCoversEveryTopic()
         QVERIFY2(brief.contains("ARC-CSI") || brief.contains("IPTM"), qPrintable(f));
         QVERIFY(!e.spec.stripped);
     }
-    for (const auto& t : core::exerciseTopics())
+    // Every topic has a name for people, each its own; none for a topic there is not.
+    std::set<std::string> labels;
+    for (const auto& t : core::exerciseTopics()) {
         QVERIFY2(topics.count(t), t.c_str());
+        const char* label = core::exerciseTopicLabel(t);
+        QVERIFY2(label && *label, t.c_str());
+        QVERIFY2(labels.insert(label).second, label);
+    }
+    QCOMPARE(core::exerciseTopicLabel("no-such-topic"), static_cast<const char*>(nullptr));
 }
 
 void TestExercise::galleryGradesItsOwnAnswers_data()

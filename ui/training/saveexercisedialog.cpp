@@ -7,6 +7,7 @@
 #include "document/filesafety.h"
 #include "document/pulsefiles.h"
 #include "pedestrian/typeone.h"
+#include "training/traininggallery.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -386,7 +387,7 @@ SaveExerciseDialog::SaveExerciseDialog(core::Case c, QWidget* parent)
     m_topic = new QComboBox;
     m_topic->setObjectName("topic");
     for (const std::string& t : core::exerciseTopics())
-        m_topic->addItem(qs(t), qs(t));
+        m_topic->addItem(topicText(t), qs(t));
     form->addRow(tr("Topic:"), m_topic);
     m_level = new QComboBox;
     m_level->setObjectName("level");

@@ -8,6 +8,7 @@
 #include "render/vehiclediagramfigure.h"
 #include "training/taskpanel.h"
 
+#include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
@@ -37,6 +38,13 @@ QString levelText(const std::string& level)
 }
 
 } // namespace
+
+QString topicText(const std::string& topic)
+{
+    const char* label = core::exerciseTopicLabel(topic);
+    return label ? QCoreApplication::translate("ExerciseTopic", label)
+                 : QString::fromStdString(topic);
+}
 
 std::vector<core::Exercise> bundledExercises(QString* error)
 {
@@ -134,7 +142,7 @@ TrainingGallery::TrainingGallery(std::vector<core::Exercise> exercises, QWidget*
         auto* item =
             new QListWidgetItem(tr("%1\n%2 - %3")
                                     .arg(QString::fromStdString(s.title),
-                                         QString::fromStdString(s.topic), levelText(s.level)));
+                                         topicText(s.topic), levelText(s.level)));
         item->setData(Qt::UserRole, static_cast<int>(i));
         // The same picture when the card is selected (not tinted with the highlight).
         const QPixmap picture =

@@ -32,6 +32,9 @@ class CaseDocument;
 /// could not be read (none in a good build).
 std::vector<core::Exercise> bundledExercises(QString* error = nullptr);
 
+/// An exercise topic's name for people (core::exerciseTopicLabel) in the interface language.
+QString topicText(const std::string& topic);
+
 /// A card's picture and what it was drawn from.
 struct ExerciseThumbnail {
     QImage image;
