@@ -886,6 +886,7 @@ bool MainWindow::rebuildEdrWorkspace()
     const QByteArray state = m_edr->saveState();
     const int vehicle = m_edr->vehicles()->current();
     const int recorder = m_edr->recorders()->current();
+    const bool concealed = m_edr->isConcealed(); // student mode: results computed or not
     const int current = m_workspaces->currentIndex();
     EdrWorkspace* old = m_edr;
     {
@@ -904,6 +905,8 @@ bool MainWindow::rebuildEdrWorkspace()
         m_edr->setVehicle(vehicle);
     if (recorder >= 0)
         m_edr->selectRecorder(recorder);
+    if (!concealed)
+        m_edr->computeResults();
     return true;
 }
 

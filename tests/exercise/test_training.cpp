@@ -176,7 +176,8 @@ void TestTraining::galleryListsTheBundledExercises()
     QCOMPARE(gallery.cards()->count(), int(all.size()));
     const QString card = gallery.cards()->item(0)->text();
     QVERIFY(card.contains(QString::fromStdString(all[0].spec.title)));
-    QVERIFY(card.contains(QString::fromStdString(all[0].spec.topic)));
+    // The topic as its label ("Impact speed from the throw distance"), not its key.
+    QVERIFY(card.contains(ui::topicText(all[0].spec.topic)));
     QVERIFY(gallery.chosen() && gallery.chosen()->spec.title == all[0].spec.title);
 }
 
@@ -338,7 +339,15 @@ void TestTraining::edrStudentModeConcealsTheAnswers()
         QVERIFY(edr->results()->table()->rowCount() > 0);
         QVERIFY2(!shownAnswer(e, expected, allTexts(&window)).isEmpty(),
                  e.spec.title.c_str());
-        // An edit keeps them shown; a case opened anew conceals them again.
+        if (exercises == 1) {
+            // The window rebuilt for a language switch keeps them shown.
+            QEvent change(QEvent::LanguageChange);
+            QCoreApplication::sendEvent(&window, &change);
+            QTRY_VERIFY(window.edrWorkspace() != edr);
+            edr = window.edrWorkspace();
+            QVERIFY(!edr->isConcealed() && edr->results()->table()->rowCount() > 0);
+        }
+        // A case opened anew conceals them again.
         window.document()->undoStack()->clear();
         QVERIFY(ui::startStudentMode(&window, window.document(), e, &error));
         QVERIFY(edr->isConcealed());
