@@ -15,6 +15,7 @@
 #include "mainwindow.h"
 #include "panels/parameterpanel.h"
 #include "panels/quantityrow.h"
+#include "report/reportwriter.h"
 #include "training/taskpanel.h"
 #include "training/traininggallery.h"
 #include "views/histogramview.h"
@@ -515,6 +516,22 @@ void TestTraining::reportHasTheWorkAndNoSecret()
                      .isEmpty());
         while (window.document()->undoStack()->canUndo())
             window.document()->undoStack()->undo();
+    }
+    {
+        // A report made from a student's copy (trajecta-report) lists its tasks unanswered.
+        const core::Exercise e = core::stripExercise(exerciseNamed(all, "closing speed from"));
+        ui::ReportOptions o;
+        o.run.samples = 1000;
+        ui::ReportWriter writer(e.c, o);
+        const QString pdf = dir.filePath(QStringLiteral("student.pdf"));
+        QString error;
+        QVERIFY2(writer.writePdf(pdf, &error), qPrintable(error));
+        QProcess p;
+        p.start(QStringLiteral("pdftotext"), {QStringLiteral("-raw"), pdf, QStringLiteral("-")});
+        QVERIFY(p.waitForFinished(60000));
+        const QByteArray text = p.readAllStandardOutput().simplified();
+        QVERIFY(text.contains("Score: 0 of 2 tasks correct (0 checked)"));
+        QVERIFY(text.contains(QByteArray::fromStdString(e.spec.tasks[1].question).left(30)));
     }
     {
         // EDR: while the workspace conceals the results, the report has none of the answers.

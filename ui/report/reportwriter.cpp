@@ -19,6 +19,7 @@
 #include <QPdfWriter>
 #include <QXmlStreamWriter>
 
+#include <exception>
 #include <memory>
 
 namespace trajecta::ui {
@@ -260,10 +261,31 @@ ReportWriter::ReportWriter(const core::Case& c, const core::CaseAnalysis& analys
     prepare();
 }
 
+namespace {
+
+/// The exercise of an exercise file or a student's copy, with no work on it (no answers: a
+/// case file holds none), for a report made from the file (trajecta-report); nullopt for
+/// an ordinary case.
+std::optional<core::ExerciseReport> exerciseOfCase(const core::Case& c, core::UnitSystem units)
+{
+    if (c.exercise.empty())
+        return std::nullopt;
+    try {
+        const core::Exercise e = core::readExercise(core::writeCase(c), c.title, c.baseDir);
+        return core::exerciseReport(e, {}, units);
+    } catch (const std::exception&) {
+        return std::nullopt; // the case was read with its block checked: not expected
+    }
+}
+
+} // namespace
+
 void ReportWriter::prepare()
 {
     Impl& d = *m_impl;
     ReportOptions& o = d.options;
+    if (!o.exercise)
+        o.exercise = exerciseOfCase(d.c, d.units);
     if (o.caseFileName.isEmpty())
         o.caseFileName = qs(d.c.title);
     if (!o.runTime.isValid())
