@@ -3,6 +3,8 @@
 
 #include "render/displayunits.h"
 
+#include <QLocale>
+
 #include <cmath>
 #include <utility>
 
@@ -28,8 +30,18 @@ QString formatDisplay(double si, core::Dimension d, core::UnitSystem units, int 
 {
     if (!std::isfinite(si))
         return QStringLiteral("–");
-    return QString::fromStdString(
-        core::formatQuantity(si, core::displayUnit(d, units, style), decimals));
+    const std::string unit = core::displayUnit(d, units, style);
+    const QString number = numberText(core::fromSI(si, unit), decimals);
+    return unit.empty() ? number : number + QLatin1Char(' ') + QString::fromStdString(unit);
+}
+
+QString numberText(double value, int decimals)
+{
+    if (std::abs(value) < 0.5 * std::pow(10.0, -decimals))
+        value = 0.0; // no "-0.00"
+    QLocale locale;
+    locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
+    return locale.toString(value, 'f', decimals);
 }
 
 QString symbolText(const QString& symbol)
@@ -62,7 +74,7 @@ QString tickText(double value, double step)
     // A tick that rounds to zero reads 0, not -0.
     if (std::abs(value) < 0.5 * step)
         value = 0.0;
-    return QString::number(value, 'f', decimals);
+    return numberText(value, decimals);
 }
 
 } // namespace trajecta::render

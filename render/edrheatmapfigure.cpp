@@ -370,7 +370,7 @@ void EdrHeatMapFigure::drawColourBar(QPainter* p) const
     // Values above the top take the top colour.
     p->drawText(QRectF(m_bar.right() + pt(4), m_bar.top() - fm.height() * 1.2, pt(40), fm.height()),
                 Qt::AlignLeft | Qt::AlignVCenter,
-                QStringLiteral("%1+").arg(QString::number(dTop, 'f', dTop < 10 ? 2 : 1)));
+                QStringLiteral("%1+").arg(numberText(dTop, dTop < 10 ? 2 : 1)));
     p->drawText(QRectF(m_bar.left() - pt(6), m_bar.bottom() + pt(4), pt(50), fm.height()),
                 Qt::AlignLeft | Qt::AlignTop, unitLabel(kSpeed, u, kRoad));
 }

@@ -116,7 +116,7 @@ std::vector<ChartFigure::LegendEntry> HistogramFigure::keyEntries() const
     const char* const order[] = {"best", "p50", "p05", "p95", "min", "max"};
     const core::UnitSystem u = units();
     auto number = [&](double si) {
-        return QString::number(toDisplay(si, m_data.dimension, u, m_data.speedStyle), 'f', 2);
+        return numberText(toDisplay(si, m_data.dimension, u, m_data.speedStyle), 2);
     };
     std::vector<LegendEntry> out;
     for (const char* name : order)

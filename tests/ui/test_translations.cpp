@@ -19,6 +19,8 @@
 #include "i18n/i18n.h"
 #include "mainwindow.h"
 #include "panels/parameterpanel.h"
+#include "document/unitformat.h"
+#include "render/displayunits.h"
 #include "report/reportwriter.h"
 
 #include <QAction>
@@ -207,6 +209,7 @@ private slots:
     void cleanup();
     void catalogueLoads_data();
     void catalogueLoads();
+    void numbersFollowTheChosenLanguage();
     void mainWindowSpeaksTheLanguage_data();
     void mainWindowSpeaksTheLanguage();
     void languageSwitchesLive();
@@ -224,6 +227,29 @@ private slots:
     void placeholdersKept();
     void everyLookupIsExtracted();
 };
+
+// Interface numbers follow the language chosen in Settings (the system's when none is
+// chosen): tables, spin boxes and the figures' labels and ticks; the page size of a report
+// stays the system country's.
+void TestTranslations::numbersFollowTheChosenLanguage()
+{
+    const QPageSize::PageSizeId paper = trajecta::ui::defaultReportPageSize();
+    installTranslators(QStringLiteral("de"));
+    QCOMPARE(QLocale().language(), QLocale::German);
+    QCOMPARE(trajecta::render::numberText(1234.5, 2), QStringLiteral("1234,50"));
+    QCOMPARE(trajecta::render::tickText(12.5, 0.5), QStringLiteral("12,5"));
+    QCOMPARE(trajecta::render::formatDisplay(10.0, trajecta::core::Dimension::Length,
+                                             trajecta::core::UnitSystem::Metric, 1),
+             QStringLiteral("10,0 m"));
+    QCOMPARE(trajecta::ui::numberLocale().toString(0.5), QStringLiteral("0,5"));
+    QCOMPARE(trajecta::ui::defaultReportPageSize(), paper);
+    installTranslators(QStringLiteral("es"));
+    QCOMPARE(trajecta::render::numberText(-0.001, 2), QStringLiteral("0,00"));
+    installTranslators(QStringLiteral("en"));
+    QCOMPARE(trajecta::render::numberText(1234.5, 2), QStringLiteral("1234.50"));
+    installTranslators(QString());
+    QCOMPARE(QLocale().name(), QLocale::system().name());
+}
 
 void TestTranslations::cleanup()
 {

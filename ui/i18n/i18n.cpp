@@ -149,6 +149,14 @@ InstalledTranslations installTranslators(const QString& language)
             result.files << en->filePath();
         }
     }
+    // Interface numbers (tables, axes, labels, spin boxes) follow QLocale(): the system's
+    // when the language is the system's, else the chosen language's, in the system's country
+    // where that pair exists ("12,5 m" once German is chosen). Files always keep '.'.
+    if (language.isEmpty())
+        QLocale::setDefault(QLocale::system());
+    else
+        QLocale::setDefault(
+            QLocale(QLocale(result.language).language(), QLocale::system().territory()));
     return result;
 }
 

@@ -109,8 +109,9 @@ QByteArray xmpMetadata(const core::Case& c, const QString& fileName, const QStri
 
 QPageSize::PageSizeId defaultReportPageSize()
 {
-    // The countries that use US Letter (ISO 216 everywhere else).
-    switch (QLocale().territory()) {
+    // The countries that use US Letter (ISO 216 everywhere else): the system's country, which
+    // a language chosen in Settings does not change.
+    switch (QLocale::system().territory()) {
     case QLocale::UnitedStates:
     case QLocale::Canada:
     case QLocale::Mexico:
