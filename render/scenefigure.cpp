@@ -79,6 +79,8 @@ void SceneFigure::setData(const PedestrianFigureData& data, core::UnitSystem uni
     m_strokes.clear();
     m_marks.clear();
     m_labels.clear();
+    m_obstacles.clear();
+    m_lines.clear();
     m_dimensionLabels.clear();
     m_message.clear();
     invalidate();
@@ -107,10 +109,15 @@ void SceneFigure::setData(const PedestrianFigureData& data, core::UnitSystem uni
     QPainterPath road(world(xMin, 0));
     road.lineTo(world(xMax, 0));
     addStroke(road, kRoad, 1.5);
+    // A text across the road line reads as neither above nor under it.
+    m_lines.push_back({QLineF(world(xMin, 0), world(xMax, 0)), 1.0});
     m_labels.push_back(
         {world(xMin + 0.2, -3.45),
          tr("road grade \u03c6 = %1").arg(formatDisplay(in.phi, core::Dimension::Angle, units, 1)),
-         kRoad, false});
+         kRoad,
+         false,
+         {},
+         {}});
 
     if (vehicle) {
         addCar(0.0, kVehicleFirst, Qt::DashLine);
@@ -144,6 +151,7 @@ void SceneFigure::addCar(double front, const QColor& c, Qt::PenStyle pen)
         body.lineTo(q);
     body.closeSubpath();
     addStroke(body, c, 1.2, pen, 28);
+    m_obstacles.push_back({body.boundingRect(), 3.0});
     QPainterPath wheels;
     for (double wx : {front - 0.95, front - 3.55})
         wheels.addEllipse(world(wx, 0.31), 0.31, 0.31);
@@ -166,6 +174,7 @@ void SceneFigure::addPedestrian(const core::PedestrianInputs& in)
     line(x, stature * 0.8, x + 0.25, stature * 0.55);
     body.addEllipse(world(x, stature * 0.93), 0.1, 0.1);
     addStroke(body, kContact, 1.05);
+    m_obstacles.push_back({body.boundingRect(), 3.0});
 }
 
 void SceneFigure::addPath(const PedestrianFigureData& data, const core::PedestrianInputs& in)
@@ -234,7 +243,10 @@ void SceneFigure::addDimension(double x0, double x1, int level, const QString& s
     const QString label = QStringLiteral("%1 = %2").arg(
         symbol, formatDisplay(length, core::Dimension::Length, units(), 2));
     m_dimensionLabels << label;
-    m_labels.push_back({world(0.5 * (x0 + x1), y), label, QColor(), true});
+    // A label on another dimension's line reads as that line's.
+    m_lines.push_back({QLineF(world(x0, y), world(x1, y)), 0.5});
+    m_labels.push_back(
+        {world(0.5 * (x0 + x1), y), label, QColor(), true, world(x0, y), world(x1, y)});
 }
 
 void SceneFigure::addDimensions(const core::PedestrianInputs& in,
@@ -356,9 +368,9 @@ void SceneFigure::draw(QPainter* p)
     const double lineScale = st.linePt / 1.2; // the widths below are for the screen's 1.2 pt
     for (const Stroke& s : m_strokes) {
         const QColor c = s.colour.isValid() ? st.ink(s.colour) : st.muted();
-        p->setPen(s.pen == Qt::NoPen ? QPen(Qt::NoPen)
-                                     : st.dataPen(roundPen(c, pt(s.widthPt * lineScale), s.pen),
-                                                  unitsPerPoint()));
+        p->setPen(s.pen == Qt::NoPen
+                      ? QPen(Qt::NoPen)
+                      : st.dataPen(roundPen(c, pt(s.widthPt * lineScale), s.pen), unitsPerPoint()));
         if (s.fillAlpha == 255 && !s.colour.isValid())
             p->setBrush(st.subtle()); // the ground
         else if (s.fillAlpha > 0) {
@@ -374,39 +386,184 @@ void SceneFigure::draw(QPainter* p)
     drawScaleBar(p);
 }
 
+std::vector<SceneFigure::PlacedText> SceneFigure::placeTexts(const QTransform& t) const
+{
+    // Each text has candidate places around what it names (its mark or its dimension line),
+    // each also moved up and down by half lines and, when what it names is in view, pulled
+    // inside the figure. It takes the candidate that covers the least - another text or a
+    // place outside the figure above all, then the legend and the scale bar, the marks, the
+    // vehicles and the pedestrian, other dimension lines - counting the distance from its
+    // first place too, so that a text stays by its mark where it can (the marks crowd at very
+    // low and high speeds; German words are long).
+    const FigureStyle& st = style();
+    const QFontMetricsF fm(st.font(st.smallPt, unitsPerPoint()));
+    const double h = fm.height();
+    const QRectF figure(QPointF(0, 0), size());
+    struct Cover {
+        QRectF box;
+        double weight;
+    };
+    std::vector<Cover> covers;
+    covers.push_back({m_legend, 50.0});
+    // The scale bar, bottom right (at most 90 pt long, its value above it).
+    covers.push_back({QRectF(figure.right() - pt(15) - pt(96), figure.bottom() - pt(16.5) - h,
+                             pt(105), pt(19.5) + h),
+                      50.0});
+    for (const Mark& m : m_marks)
+        covers.push_back(
+            {QRectF(t.map(m.world) - QPointF(pt(4.5), pt(4.5)), QSizeF(pt(9), pt(9))), 4.0});
+    for (const Obstacle& o : m_obstacles)
+        covers.push_back({t.mapRect(o.world), o.weight});
+    std::vector<QLineF> lines;
+    for (const LineObstacle& l : m_lines)
+        lines.push_back(t.map(l.world));
+    // The length of `l` inside `box` (Liang-Barsky clipping).
+    const auto lengthInside = [](const QLineF& l, const QRectF& box) {
+        double t0 = 0.0, t1 = 1.0;
+        const double d[2] = {l.dx(), l.dy()};
+        const double p0[2] = {l.x1(), l.y1()};
+        const double lo[2] = {box.left(), box.top()}, hi[2] = {box.right(), box.bottom()};
+        for (int k = 0; k < 2; ++k) {
+            if (std::abs(d[k]) < 1e-12) {
+                if (p0[k] < lo[k] || p0[k] > hi[k])
+                    return 0.0;
+                continue;
+            }
+            double a = (lo[k] - p0[k]) / d[k], b = (hi[k] - p0[k]) / d[k];
+            if (a > b)
+                std::swap(a, b);
+            t0 = std::max(t0, a);
+            t1 = std::min(t1, b);
+        }
+        return t1 > t0 ? (t1 - t0) * l.length() : 0.0;
+    };
+    constexpr double kText = 1000.0; // per square pixel covered: another text, or off the figure
+    const double perPixelAway = 0.6 * h;
+    // Which side of the road `p` is on: > 0 above it (pixel y grows downwards).
+    const auto aboveRoad = [&](const QPointF& p) {
+        if (lines.empty())
+            return false;
+        const QLineF& r = lines.front();
+        const double cross = r.dx() * (p.y() - r.y1()) - r.dy() * (p.x() - r.x1());
+        return (r.dx() >= 0 ? -cross : cross) > 0;
+    };
+    const auto cost = [&](const QRectF& box, const QPointF& first, bool below) {
+        double c = 0.0;
+        for (size_t k = 0; k < lines.size(); ++k)
+            c += m_lines[k].weight * pt(1.5) * lengthInside(lines[k], box);
+        // A dimension's value belongs under the road, with its line.
+        if (below && aboveRoad(box.center()))
+            c += 6.0 * box.width() * box.height();
+        for (const Cover& k : covers) {
+            const QRectF i = box.intersected(k.box);
+            c += k.weight * i.width() * i.height();
+        }
+        const QRectF inside = box.intersected(figure);
+        c += kText * (box.width() * box.height() - inside.width() * inside.height());
+        return c + perPixelAway * QLineF(box.topLeft(), first).length();
+    };
+    const auto pullInside = [&](QRectF box) {
+        box.moveLeft(std::clamp(box.left(), 0.0, std::max(0.0, figure.width() - box.width())));
+        box.moveTop(std::clamp(box.top(), 0.0, std::max(0.0, figure.height() - box.height())));
+        return box;
+    };
+    static constexpr double kShifts[] = {0.0,  -0.55, 0.55,  -1.1, 1.1,  -1.65, 1.65,
+                                         -2.2, 2.2,   -2.75, 2.75, -3.3, 3.3};
+    // The best of `bases` (top-left corners; the first is the text's own place).
+    const auto place = [&](const std::vector<QPointF>& bases, QSizeF boxSize, bool inView,
+                           bool below = false) {
+        QRectF best;
+        double bestCost = 0.0;
+        bool any = false;
+        const auto consider = [&](const QRectF& box) {
+            const double c = cost(box, bases.front(), below);
+            if (!any || c < bestCost - 1e-9) {
+                best = box;
+                bestCost = c;
+                any = true;
+            }
+        };
+        for (const QPointF& base : bases)
+            for (double shift : kShifts) {
+                const QRectF box(base + QPointF(0.0, shift * h), boxSize);
+                consider(box);
+                if (inView)
+                    consider(pullInside(box));
+            }
+        covers.push_back({best, kText});
+        return best;
+    };
+
+    // The marks' names first: they are few and say what the drawing shows.
+    std::vector<PlacedText> named;
+    for (const Mark& m : m_marks) {
+        if (m.text.isEmpty())
+            continue;
+        const QPointF at = t.map(m.world);
+        const QSizeF boxSize(fm.horizontalAdvance(m.text) + pt(2), h);
+        const double w = boxSize.width(), g = pt(4.5);
+        // Its own place, then right, left, above and below of the mark.
+        const std::vector<QPointF> bases{at + QPointF(pt(m.offsetPt.x()), pt(m.offsetPt.y())),
+                                         at + QPointF(g, -g - h),
+                                         at + QPointF(g, g),
+                                         at + QPointF(-g - w, -g - h),
+                                         at + QPointF(-g - w, g),
+                                         at + QPointF(g + pt(2), -h / 2),
+                                         at + QPointF(-g - w - pt(2), -h / 2),
+                                         at + QPointF(-w / 2, -g - h - pt(2)),
+                                         at + QPointF(-w / 2, g + pt(2))};
+        named.push_back({place(bases, boxSize, figure.contains(at)), m.text, m.colour, true});
+    }
+    std::vector<PlacedText> out;
+    for (const Label& l : m_labels) {
+        const QPointF at = t.map(l.world);
+        const QSizeF boxSize(fm.horizontalAdvance(l.text) + pt(2), h);
+        const double w = boxSize.width();
+        std::vector<QPointF> bases;
+        bool inView = figure.contains(at);
+        if (l.centredAbove) {
+            // Above or below its line, along it, or just past either end.
+            const QPointF a = t.map(l.start), b = t.map(l.end);
+            inView = figure.intersects(QRectF(a, b).normalized().adjusted(-1, -1, 1, 1));
+            for (double f : {0.5, 0.35, 0.65, 0.2, 0.8, 0.05, 0.95}) {
+                const QPointF c = a + f * (b - a) - QPointF(w / 2, 0.0);
+                bases.push_back(c - QPointF(0.0, h + pt(0.75)));
+            }
+            for (double f : {0.5, 0.35, 0.65, 0.2, 0.8})
+                bases.push_back(a + f * (b - a) + QPointF(-w / 2, pt(0.75)));
+            const QPointF left = a.x() < b.x() ? a : b, right = a.x() < b.x() ? b : a;
+            bases.push_back(left - QPointF(w + pt(3), h / 2));
+            bases.push_back(right + QPointF(pt(3), -h / 2));
+        } else {
+            for (double k : {0.0, 1.0, 2.0, 3.0})
+                bases.push_back(at + QPointF(k * w, 0.0));
+        }
+        out.push_back({place(bases, boxSize, inView, l.centredAbove), l.text, l.colour, false});
+    }
+    out.insert(out.end(), named.begin(), named.end());
+    return out;
+}
+
+std::vector<QRectF> SceneFigure::labelRects() const
+{
+    std::vector<QRectF> out;
+    if (!m_message.isEmpty())
+        return out;
+    for (const PlacedText& p : placeTexts(transform()))
+        out.push_back(p.box);
+    return out;
+}
+
 void SceneFigure::drawMarks(QPainter* p, const QTransform& t) const
 {
     const FigureStyle& st = style();
-    const QFont font = st.font(st.smallPt, unitsPerPoint());
-    const QFontMetricsF fm(font);
-    p->setFont(font);
-    // Labels never sit on one another: each goes where it belongs or, when that is taken,
-    // half a line, a line and more above or below (the marks crowd at very low and high
-    // speeds); the dots of the marks keep their room too.
-    std::vector<QRectF> taken;
-    for (const Mark& m : m_marks)
-        taken.push_back(QRectF(t.map(m.world) - QPointF(pt(4.5), pt(4.5)), QSizeF(pt(9), pt(9))));
-    const auto place = [&](QRectF box) {
-        static constexpr double kShifts[] = {0.0, -0.55, 0.55, -1.1, 1.1, -1.65, 1.65, -2.2, 2.2};
-        for (double shift : kShifts) {
-            const QRectF moved = box.translated(0.0, shift * fm.height());
-            if (std::none_of(taken.begin(), taken.end(),
-                             [&](const QRectF& r) { return r.intersects(moved); })) {
-                box = moved;
-                break;
-            }
-        }
-        taken.push_back(box);
-        return box;
-    };
-    for (const Label& l : m_labels) {
-        const QPointF at = t.map(l.world);
+    p->setFont(st.font(st.smallPt, unitsPerPoint()));
+    const std::vector<PlacedText> texts = placeTexts(t);
+    for (const PlacedText& l : texts) {
+        if (l.mark)
+            continue;
         p->setPen(l.colour.isValid() ? st.ink(l.colour) : st.foreground());
-        const QRectF box = fm.boundingRect(l.text);
-        const QPointF topLeft =
-            l.centredAbove ? at - QPointF(box.width() / 2, fm.height() + pt(0.75)) : at;
-        p->drawText(place(QRectF(topLeft, QSizeF(box.width() + pt(2), fm.height()))),
-                    Qt::AlignLeft | Qt::AlignTop, l.text);
+        p->drawText(l.box, Qt::AlignLeft | Qt::AlignTop, l.text);
     }
     for (const Mark& m : m_marks) {
         const QPointF at = t.map(m.world);
@@ -421,13 +578,13 @@ void SceneFigure::drawMarks(QPainter* p, const QTransform& t) const
             p->setBrush(m.shape == Mark::Shape::Filled ? QBrush(c) : QBrush(st.background()));
             p->drawEllipse(at, pt(3), pt(3));
         }
-        if (m.text.isEmpty())
+    }
+    for (const PlacedText& l : texts) {
+        if (!l.mark)
             continue;
+        const QColor c = st.ink(l.colour);
         p->setPen(st.isDark() ? c : c.darker(130));
-        const QPointF topLeft = at + QPointF(pt(m.offsetPt.x()), pt(m.offsetPt.y()));
-        p->drawText(
-            place(QRectF(topLeft, QSizeF(fm.horizontalAdvance(m.text) + pt(2), fm.height()))),
-            Qt::AlignLeft | Qt::AlignTop, m.text);
+        p->drawText(l.box, Qt::AlignLeft | Qt::AlignTop, l.text);
     }
 }
 

@@ -14,6 +14,7 @@
 #include "render/pedestrianfiguredata.h"
 
 #include <QColor>
+#include <QLineF>
 #include <QPainterPath>
 #include <QStringList>
 #include <QTransform>
@@ -47,6 +48,9 @@ public:
     double pixelsPerMetre() const { return m_scale; }
     /// The legend box in figure pixels.
     QRectF legendRect() const { return m_legend; }
+    /// The boxes of the texts drawn in the scene, in figure pixels: the road grade and the
+    /// dimension labels, then the marks' names ("launch", ...), in the order they were added.
+    std::vector<QRectF> labelRects() const;
     double preferredAspect() const override;
 
 protected:
@@ -73,6 +77,12 @@ private:
         QString text;
         QColor colour;
         bool centredAbove = false; ///< else the text's top-left at the point
+        QPointF start, end;        ///< a dimension label's line (world), when centredAbove
+    };
+    /// What a label should not cover (world), and how much covering it costs per pixel.
+    struct Obstacle {
+        QRectF world;
+        double weight;
     };
 
     QPointF world(double x, double y) const;
@@ -91,11 +101,25 @@ private:
     void drawLegend(QPainter* p) const;
     void drawScaleBar(QPainter* p) const;
     void drawMarks(QPainter* p, const QTransform& t) const;
+    struct PlacedText {
+        QRectF box; ///< figure pixels
+        QString text;
+        QColor colour; ///< invalid: the style's foreground
+        bool mark = false;
+    };
+    std::vector<PlacedText> placeTexts(const QTransform& t) const;
 
     double m_cos = 1.0, m_sin = 0.0;
     std::vector<Stroke> m_strokes;
     std::vector<Mark> m_marks;
     std::vector<Label> m_labels;
+    std::vector<Obstacle> m_obstacles;
+    struct LineObstacle {
+        QLineF world;
+        double weight;
+    };
+    /// The road (first) and the dimension lines: a text should not lie across them.
+    std::vector<LineObstacle> m_lines;
     QStringList m_dimensionLabels;
     QString m_message;
     QRectF m_content{0, 0, 10, 2}; ///< world

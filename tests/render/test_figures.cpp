@@ -16,11 +16,12 @@
 #include "render/viridis.h"
 
 #include <QLineSeries>
-#include <QTextDocument>
-#include <QValueAxis>
 #include <QPainter>
 #include <QPicture>
 #include <QTest>
+#include <QTextDocument>
+#include <QTranslator>
+#include <QValueAxis>
 
 #include <algorithm>
 #include <cmath>
@@ -82,6 +83,32 @@ double strongestContrast(const QImage& image, const QRect& r, const QColor& box)
     return best;
 }
 
+/// The scene's German words, as translations/trajecta_de.ts has them (the longest labels the
+/// scene draws in any language the program ships).
+class GermanScene : public QTranslator {
+public:
+    QString translate(const char* context, const char* source, const char* = nullptr,
+                      int = -1) const override
+    {
+        if (qstrcmp(context, "trajecta::render::SceneFigure") != 0)
+            return {};
+        static const QHash<QByteArray, QString> words{
+            {"CG in contact", QStringLiteral("Schwerpunkt im Kontakt")},
+            {"CG in flight", QStringLiteral("Schwerpunkt im Flug")},
+            {"slide / tumble", QStringLiteral("Rutschen / Rollen")},
+            {"vehicle at first contact", QStringLiteral("Fahrzeug beim Erstkontakt")},
+            {"vehicle at separation", QStringLiteral("Fahrzeug bei der Trennung")},
+            {"vehicle at rest", QStringLiteral("Fahrzeug in Endlage")},
+            {"measured rest positions", QStringLiteral("gemessene Endlagen")},
+            {"road grade \u03c6 = %1", QStringLiteral("Fahrbahnneigung \u03c6 = %1")},
+            {"launch", QStringLiteral("Abwurf")},
+            {"landing", QStringLiteral("Landung")},
+            {"rest", QStringLiteral("Endlage")},
+            {"measured rest", QStringLiteral("gemessene Endlage")}};
+        return words.value(QByteArray(source));
+    }
+};
+
 } // namespace
 
 class TestFigures : public QObject {
@@ -96,6 +123,7 @@ private slots:
     void mappingsInvert();
     void sceneZoomKeepsTheAnchorAndFitRestores();
     void impossibleCaseShowsWhy();
+    void sceneLabelsAvoidEachOtherAndTheEdges();
     void chartLegendsLieUnderTheirPlots();
     void longAxisTitlesBreakOntoTwoLines();
 };
@@ -488,7 +516,8 @@ void TestFigures::longAxisTitlesBreakOntoTwoLines()
         QTextDocument html;
         html.setHtml(shown);
         const QFontMetricsF fm(x->titleFont());
-        for (const QString& line : html.toPlainText().replace(QChar::LineSeparator, u'\n').split(u'\n')) {
+        for (const QString& line :
+             html.toPlainText().replace(QChar::LineSeparator, u'\n').split(u'\n')) {
             QVERIFY2(fm.horizontalAdvance(line) <= figure.plotArea().width(),
                      qPrintable(QStringLiteral("'%1' %2 px on a %3 px axis")
                                     .arg(line)
@@ -499,6 +528,68 @@ void TestFigures::longAxisTitlesBreakOntoTwoLines()
     // Where it fits, it stays on one line.
     paintFigure(figure, QSize(1400, 900));
     QCOMPARE(x->titleText(), german.toHtmlEscaped());
+}
+
+void TestFigures::sceneLabelsAvoidEachOtherAndTheEdges()
+{
+    // The main window's scene at 1366 x 738 and at 1600 x 1000, the S8 (wrap) and M6 cases
+    // at their own impact speed, at a low one (6 m/s: S8 stops in contact below 5.5 m/s) and a
+    // high one (30 m/s), in English and in German.
+    GermanScene german;
+    const QSize sizes[] = {QSize(520, 230), QSize(700, 330)};
+    for (const bool de : {false, true}) {
+        if (de)
+            QCoreApplication::installTranslator(&german);
+        for (const char* file : {"arc-csi-2017-s8.trajecta.json", "arc-csi-2017-m6.trajecta.json"})
+            for (const double vc0 : {0.0, 6.0, 30.0}) {
+                core::PedestrianCase pc = *testing::exampleCase(file).pedestrian;
+                if (vc0 > 0.0) {
+                    core::PedestrianInputs in = pc.modelInputs();
+                    in.vc0 = vc0;
+                    pc.setModelInputs(in);
+                }
+                const auto data = render::PedestrianFigureData::fromCase(pc);
+                QVERIFY2(data.valid, qPrintable(QStringLiteral("%1 at %2 m/s: %3")
+                                                    .arg(QLatin1String(file))
+                                                    .arg(vc0)
+                                                    .arg(QString::fromStdString(data.error))));
+                render::SceneFigure scene;
+                scene.setData(data, core::UnitSystem::Imperial);
+                for (const QSize size : sizes) {
+                    scene.setSize(size);
+                    const std::vector<QRectF> rects = scene.labelRects();
+                    const QString where =
+                        QStringLiteral("%1, %2, v_c0 %3, %4 x %5")
+                            .arg(QLatin1String(file), QLatin1String(de ? "de" : "en"))
+                            .arg(vc0)
+                            .arg(size.width())
+                            .arg(size.height());
+                    // The grade, the dimensions and the marks' names are all there.
+                    QVERIFY2(rects.size() >=
+                                 static_cast<size_t>(1 + scene.dimensionLabels().size() + 3),
+                             qPrintable(where));
+                    const QRectF figure(QPointF(0, 0), QSizeF(size));
+                    for (size_t i = 0; i < rects.size(); ++i) {
+                        QVERIFY2(figure.contains(rects[i]),
+                                 qPrintable(QStringLiteral("%1: label %2 leaves the figure")
+                                                .arg(where)
+                                                .arg(i)));
+                        QVERIFY2(!rects[i].intersects(scene.legendRect()),
+                                 qPrintable(QStringLiteral("%1: label %2 covers the legend")
+                                                .arg(where)
+                                                .arg(i)));
+                        for (size_t j = i + 1; j < rects.size(); ++j)
+                            QVERIFY2(!rects[i].intersects(rects[j]),
+                                     qPrintable(QStringLiteral("%1: labels %2 and %3 overlap")
+                                                    .arg(where)
+                                                    .arg(i)
+                                                    .arg(j)));
+                    }
+                }
+            }
+        if (de)
+            QCoreApplication::removeTranslator(&german);
+    }
 }
 
 QTEST_MAIN(TestFigures)
