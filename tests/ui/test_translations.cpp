@@ -21,6 +21,7 @@
 #include "panels/parameterpanel.h"
 #include "document/unitformat.h"
 #include "render/displayunits.h"
+#include "report/reporttext.h"
 #include "report/reportwriter.h"
 
 #include <QAction>
@@ -242,6 +243,12 @@ void TestTranslations::numbersFollowTheChosenLanguage()
                                              trajecta::core::UnitSystem::Metric, 1),
              QStringLiteral("10,0 m"));
     QCOMPARE(trajecta::ui::numberLocale().toString(0.5), QStringLiteral("0,5"));
+    // A report made in German prints its text's numbers as its figures do.
+    QCOMPARE(trajecta::ui::ReportText::quantity(10.0, trajecta::core::Dimension::Length,
+                                                trajecta::core::UnitSystem::Metric,
+                                                trajecta::core::SpeedStyle::Kinematic, 1),
+             QStringLiteral("10,0 m"));
+    QCOMPARE(trajecta::ui::ReportText::number(-0.0001), QStringLiteral("0,000"));
     QCOMPARE(trajecta::ui::defaultReportPageSize(), paper);
     installTranslators(QStringLiteral("es"));
     QCOMPARE(trajecta::render::numberText(-0.001, 2), QStringLiteral("0,00"));

@@ -7,7 +7,7 @@
 #include "output/diagnostictext.h"
 #include "render/displayunits.h"
 
-#include <QRegularExpression>
+#include <QLocale>
 
 #include <cmath>
 
@@ -34,13 +34,10 @@ QString ReportText::number(double x)
         return QStringLiteral("–");
     const double a = std::abs(x);
     if (a >= 1e6)
-        return QString::number(x, 'g', 4);
+        return QLocale().toString(x, 'g', 4);
     const int decimals = a >= 1000.0 ? 0 : a >= 100.0 ? 1 : a >= 1.0 || a == 0.0 ? 2 : 3;
-    QString text = QString::number(x, 'f', decimals);
-    // A value that rounds to zero prints as 0, not -0.
-    if (text.startsWith('-') && !text.contains(QRegularExpression(QStringLiteral("[1-9]"))))
-        text.remove(0, 1);
-    return text;
+    // In the interface's number format, as the figures print theirs; never "-0".
+    return render::numberText(x, decimals);
 }
 
 QString ReportText::quantity(double si, core::Dimension d, core::UnitSystem units,
@@ -51,10 +48,9 @@ QString ReportText::quantity(double si, core::Dimension d, core::UnitSystem unit
     if (decimals < 0)
         decimals = displayDecimals(d);
     const std::string unit = core::displayUnit(d, units, style);
-    // A residual that rounds to zero prints as 0, not -0.
-    if (std::abs(core::fromSI(si, unit)) < 0.5 * std::pow(10.0, -decimals))
-        si = 0.0;
-    return printedUnit(qs(core::formatQuantity(si, unit, decimals)));
+    // In the interface's number format (render::numberText, which prints no "-0").
+    const QString number = render::numberText(core::fromSI(si, unit), decimals);
+    return unit.empty() ? number : printedUnit(number + QLatin1Char(' ') + qs(unit));
 }
 
 QString ReportText::value(double si, core::Dimension d, core::UnitSystem units,
