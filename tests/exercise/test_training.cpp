@@ -19,7 +19,9 @@
 #include "training/taskpanel.h"
 #include "training/traininggallery.h"
 #include "views/histogramview.h"
+#include "views/sceneview.h"
 #include "views/throwplot.h"
+#include "render/evidencescenefigure.h"
 #include "render/histogramfigure.h"
 #include "render/throwplotfigure.h"
 
@@ -217,6 +219,19 @@ void TestTraining::studentModeHidesTheSecrets()
             QVERIFY2(found.isEmpty(),
                      qPrintable(QString::fromStdString(e.spec.title + ": " + s.what) +
                                 " shown as " + found));
+        }
+        // Without the hidden inputs the scene shows the measured evidence, not the model's
+        // "cannot be evaluated", and none of its texts gives a secret away.
+        if (window.document()->caseData().pedestrian && !window.document()->isValid()) {
+            auto* scene = window.findChild<ui::SceneView*>();
+            QVERIFY(scene && scene->showsEvidence());
+            const QStringList sceneTexts = scene->evidenceFigure()->texts();
+            QVERIFY(!sceneTexts.isEmpty());
+            const QByteArray joined = sceneTexts.join('\n').toUtf8();
+            for (const Secret& s : secretsOf(e))
+                QVERIFY2(foundForm(joined, s.si, s.dimension).isEmpty(),
+                         qPrintable(QString::fromStdString(e.spec.title + ": scene shows " +
+                                                           s.what)));
         }
         // Discard without the close prompt.
         while (window.document()->undoStack()->canUndo())

@@ -5,10 +5,12 @@
 
 #include "document/casedocument.h"
 #include "document/unitformat.h"
+#include "render/evidencescenefigure.h"
 #include "render/scenefigure.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QPainter>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -16,7 +18,8 @@
 namespace trajecta::ui {
 
 SceneView::SceneView(CaseDocument* doc, QWidget* parent)
-    : LivePlot(doc, std::make_unique<render::SceneFigure>(), parent)
+    : LivePlot(doc, std::make_unique<render::SceneFigure>(), parent),
+      m_evidence(std::make_unique<render::EvidenceSceneFigure>())
 {
     setObjectName(QStringLiteral("SceneView"));
     setAccessibleName(tr("Scene diagram"));
@@ -24,8 +27,11 @@ SceneView::SceneView(CaseDocument* doc, QWidget* parent)
     setCursor(Qt::OpenHandCursor);
     setToolTip(tr("Wheel or +/- to zoom, drag to pan, 0 to fit"));
     m_figure = static_cast<render::SceneFigure*>(mutableFigure());
+    m_evidence->setStyle(render::FigureStyle::screen(palette(), font()));
     followDocument();
 }
+
+SceneView::~SceneView() = default;
 
 QStringList SceneView::dimensionLabels() const
 {
@@ -35,7 +41,16 @@ QStringList SceneView::dimensionLabels() const
 void SceneView::refresh()
 {
     ++m_refreshes;
-    m_figure->setData(pedestrianFigureData(*m_doc), m_doc->unitSystem());
+    const render::PedestrianFigureData data = pedestrianFigureData(*m_doc);
+    m_figure->setData(data, m_doc->unitSystem());
+    m_showEvidence = !data.valid && m_doc->isStudentMode() && m_doc->caseData().pedestrian;
+    if (m_showEvidence) {
+        // Only what the evidence figure reads: the impact type and the measurements.
+        render::PedestrianFigureData evidence;
+        evidence.type = m_doc->caseData().pedestrian->impact;
+        evidence.measured = m_doc->caseData().pedestrian->measured;
+        m_evidence->setData(evidence, m_doc->unitSystem());
+    }
     update();
 }
 
@@ -121,9 +136,27 @@ void SceneView::mouseMoveEvent(QMouseEvent* e)
     showReadout(e->position());
 }
 
+void SceneView::paintEvent(QPaintEvent* e)
+{
+    if (!m_showEvidence) {
+        LivePlot::paintEvent(e);
+        return;
+    }
+    QPainter p(this);
+    m_evidence->paint(&p, rect());
+}
+
+void SceneView::changeEvent(QEvent* e)
+{
+    if (e->type() == QEvent::PaletteChange || e->type() == QEvent::FontChange ||
+        e->type() == QEvent::StyleChange)
+        m_evidence->setStyle(render::FigureStyle::screen(palette(), font()));
+    LivePlot::changeEvent(e);
+}
+
 QString SceneView::readoutText(const QPointF& pos)
 {
-    if (!m_doc->isValid())
+    if (!m_doc->isValid() || m_showEvidence)
         return QString();
     const QPointF road = m_figure->toRoad(pos);
     const core::UnitSystem units = m_doc->unitSystem();
