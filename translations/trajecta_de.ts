@@ -5624,6 +5624,10 @@ Der Impulssatz ergibt ein Fahrzeug-Delta-V von %1; mit dem aufgezeichneten Delta
 <context>
     <name>trajecta::ui::SaveExerciseDialog</name>
     <message>
+        <source>The student&apos;s copy would give secrets away:</source>
+        <translation>Die Kopie für Lernende würde Geheimnisse verraten:</translation>
+    </message>
+    <message>
         <source>(plain number)</source>
         <translation>(reine Zahl)</translation>
     </message>

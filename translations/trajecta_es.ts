@@ -5624,6 +5624,10 @@ La cantidad de movimiento da un delta-V del vehículo de %1; compárelo con el d
 <context>
     <name>trajecta::ui::SaveExerciseDialog</name>
     <message>
+        <source>The student&apos;s copy would give secrets away:</source>
+        <translation>La copia del alumno revelaría secretos:</translation>
+    </message>
+    <message>
         <source>(plain number)</source>
         <translation>(número sin unidad)</translation>
     </message>

@@ -242,6 +242,9 @@ int stripCommand(const ExerciseArguments& a)
         throw UsageError{"exercise strip: -o '" + a.output +
                          "' is the trainer's copy itself; expected another file"};
     const core::Exercise e = core::readExerciseFile(a.file);
+    // The free text the copy keeps may still print a secret: written, with a warning each.
+    for (const core::ExerciseLeak& leak : core::exerciseSecretsInText(e))
+        std::cerr << "trajecta-cli: warning: " << leak.describe() << '\n';
     try {
         core::writeExerciseFile(core::stripExercise(e, a.keepRequests), a.output);
     } catch (const std::runtime_error& err) {

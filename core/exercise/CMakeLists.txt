@@ -6,6 +6,7 @@
 trajecta_core_library(trajecta_exercise
   exercise.h exercise.cpp
   grade.cpp
+  leaks.cpp
   exercisejson.h exercisejson.cpp)
 target_link_libraries(trajecta_exercise
   PUBLIC trajecta_casefile trajecta_analysis trajecta_output nlohmann_json::nlohmann_json)

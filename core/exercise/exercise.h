@@ -167,6 +167,22 @@ Exercise makeExercise(const Case& c, const ExerciseSpec& spec);
 /// what they need, such as the fit's bounds).
 Exercise stripExercise(const Exercise& e, bool keepRequests = true);
 
+/// A secret that text the student reads would give away.
+struct ExerciseLeak {
+    std::string field;   ///< "notes", "exercise.brief", "task closing hint 1"
+    std::string printed; ///< the text found ("27 mph")
+    std::string secret;  ///< "the measured truth of task closing", "hidden input vc0"
+    /// One line: "notes: \"27 mph\" gives away the measured truth of task closing (...)".
+    std::string describe() const;
+};
+
+/// Where a student's copy would still give a secret away (docs/exercises.md, "Secrets in
+/// the text"): the free text stripExercise keeps (the case's title and notes, the brief, the
+/// questions and hints) printing a hidden input's value, a task's measured truth or an EDR
+/// known true value, in a unit of its dimension to the digits printed ("27 mph", "12.1 m/s";
+/// a plain number with two decimals or more). Empty when the text gives nothing away.
+std::vector<ExerciseLeak> exerciseSecretsInText(const Exercise& e);
+
 /// The case as the student works it: the hidden inputs removed, so that the fit or the
 /// solve finds them, and the exercise block of a student's copy (no truths, no
 /// explanations), so that a save or a report of it reveals nothing. Grading analyses it.

@@ -6,6 +6,7 @@
 // hidden value or a truth in any unit it could be printed in; bad answers and student's
 // copies are refused with exit 2; the exercise block's problems are named by JSON location.
 #include "clirunner.h"
+#include "testfiles.h"
 #include "exercise/secretsearch.h"
 
 #include "casefile/casefile.h"
@@ -89,6 +90,7 @@ private slots:
     void runAndCheckReadExercises();
     void writerKeepsTheBlock();
     void stripDropsKnownTrueValues();
+    void secretsInTheTextAreFound();
 };
 
 void TestExercise::galleryCoversEveryTopic()
@@ -206,6 +208,9 @@ void TestExercise::showAndStripHideTheSecrets()
     const QString student = dir.filePath("student.trajecta.json");
     const auto strip = runCli({"exercise", "strip", path, "-o", student});
     QVERIFY2(strip.exitCode == 0, strip.err.constData());
+    // The gallery's own text gives nothing away: strip warns of nothing.
+    QVERIFY2(!strip.err.contains("gives away"), strip.err.constData());
+    QVERIFY(core::exerciseSecretsInText(e).empty());
     const QByteArray stripped = readAll(student);
     QVERIFY(!stripped.isEmpty());
     const auto show = runCli({"exercise", "show", path});
@@ -607,6 +612,61 @@ void TestExercise::stripDropsKnownTrueValues()
     QVERIFY(core::studentCase(e).edr->known.empty());
     const nlohmann::json written = nlohmann::json::parse(core::writeCase(s.c));
     QVERIFY(!written.at("edr").contains("known"));
+}
+
+void TestExercise::secretsInTheTextAreFound()
+{
+    // Notes, a brief or a hint that print a hidden value, a truth or a known true value,
+    // in any unit to the digits printed, are found; other numbers are not.
+    core::Exercise e = readGallery(kGallery + "/m6-throw-distance.trajecta.json");
+    const double vc0 = e.c.pedestrian->inputs.at("vc0").si();
+    QVERIFY(core::exerciseSecretsInText(e).empty());
+    e.c.notes = "Test M6 at 3 m from the kerb; the car was at " +
+                core::formatQuantity(vc0, "mph", 1) + ".";
+    e.spec.tasks.front().hints.push_back("About " + core::formatQuantity(vc0, "km/h", 0) + ".");
+    std::vector<core::ExerciseLeak> leaks = core::exerciseSecretsInText(e);
+    // Each text gives vc0 away (and the task's measured truth, where it prints the same).
+    std::set<std::string> fields;
+    bool hidden = false;
+    for (const core::ExerciseLeak& l : leaks) {
+        fields.insert(l.field);
+        hidden = hidden || (l.field == "notes" && l.secret == "hidden input vc0" &&
+                            l.printed == core::formatQuantity(vc0, "mph", 1));
+    }
+    QVERIFY(hidden);
+    const std::string hint = "task " + e.spec.tasks.front().id + " hint " +
+                             std::to_string(e.spec.tasks.front().hints.size());
+    QCOMPARE(fields, (std::set<std::string>{"notes", hint}));
+    QVERIFY(QString::fromStdString(leaks[0].describe()).startsWith("notes: \""));
+    // One digit more than the value has, and it is another number.
+    e.c.notes = "the car was at " + core::formatQuantity(vc0 * 1.01, "mph", 2);
+    e.spec.tasks.front().hints.pop_back();
+    QVERIFY(core::exerciseSecretsInText(e).empty());
+
+    // An EDR case's known true value in its notes; the CLI's strip warns of it.
+    const QString path = kGallery + "/iptm-closing-speed.trajecta.json";
+    nlohmann::json doc = nlohmann::json::parse(readAll(path).toStdString());
+    doc["edr"]["known"] = {{"closing_speed", "27 mph"}};
+    doc["notes"] = "IPTM 2018 test 3, true closing speed 27 mph.";
+    const core::Exercise edr = readText(doc.dump(2));
+    leaks = core::exerciseSecretsInText(edr);
+    QVERIFY(!leaks.empty());
+    bool known = false;
+    for (const core::ExerciseLeak& l : leaks) {
+        QCOMPARE(l.field, std::string("notes"));
+        QCOMPARE(l.printed, std::string("27 mph"));
+        known = known || l.secret == "the known true value edr.known.closing_speed";
+    }
+    QVERIFY(known);
+    QTemporaryDir dir;
+    for (const char* csv : {"iptm2018-test3-edr-A.csv", "iptm2018-test3-edr-C.csv"})
+        QVERIFY(QFile::copy(kGallery + "/" + csv, dir.filePath(csv)));
+    const QString trainer = trajecta::testing::writeFile(dir, "leaky.trajecta.json", doc.dump(2));
+    const auto strip =
+        runCli({"exercise", "strip", trainer, "-o", dir.filePath("s.trajecta.json")});
+    QCOMPARE(strip.exitCode, 0);
+    QVERIFY2(strip.err.contains("notes: \"27 mph\" gives away the known true value"),
+             strip.err.constData());
 }
 
 QTEST_GUILESS_MAIN(TestExercise)

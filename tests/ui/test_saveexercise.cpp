@@ -307,6 +307,16 @@ void TestSaveExercise::edrRoundTrip()
     choose(c->recorder(), "EDR C");
     choose(c->percentile(), "p95");
     c->toleranceValue()->setValue(10.0);
+    // The dialog finds what the student's text would give away: the example's notes print
+    // the truth of task 1; the notes written above print nothing.
+    QVERIFY2(dialog.secretsInText().isEmpty(), qPrintable(dialog.secretsInText().join('\n')));
+    const QString notes = dialog.notes()->toPlainText();
+    dialog.notes()->setPlainText(notes + " The true closing speed was 27 mph.");
+    const QStringList leaks = dialog.secretsInText();
+    QVERIFY(!leaks.isEmpty());
+    QVERIFY2(leaks.first().contains("\"27 mph\" gives away the measured truth of task task1"),
+             qPrintable(leaks.join('\n')));
+    dialog.notes()->setPlainText(notes);
 
     const QString path = dir.filePath("iptm.trajecta.json");
     QString error;

@@ -635,6 +635,15 @@ std::optional<core::Exercise> SaveExerciseDialog::exercise(QString* error) const
     return std::nullopt;
 }
 
+QStringList SaveExerciseDialog::secretsInText() const
+{
+    QStringList out;
+    if (const std::optional<core::Exercise> e = exercise(nullptr))
+        for (const core::ExerciseLeak& leak : core::exerciseSecretsInText(*e))
+            out << qs(leak.describe());
+    return out;
+}
+
 QString SaveExerciseDialog::studentCopyPath(const QString& path)
 {
     const QFileInfo info(path);
@@ -684,6 +693,16 @@ void SaveExerciseDialog::chooseAndSave()
     if (!exercise(&error)) {
         QMessageBox::warning(this, tr("Save as Exercise"), error);
         return;
+    }
+    // Free text the student's copy keeps (notes, brief, hints) may still print an answer.
+    if (const QStringList leaks = secretsInText(); !leaks.isEmpty()) {
+        QMessageBox box(QMessageBox::Warning, tr("Save as Exercise"),
+                        tr("The student's copy would give secrets away:"),
+                        QMessageBox::Save | QMessageBox::Cancel, this);
+        box.setInformativeText(leaks.join('\n'));
+        box.setDefaultButton(QMessageBox::Cancel);
+        if (box.exec() != QMessageBox::Save)
+            return;
     }
     QString suggested = QDir::home().filePath(QStringLiteral("exercise.trajecta.json"));
     if (!m_case.baseDir.empty())
