@@ -135,7 +135,7 @@ TrainingGallery::TrainingGallery(std::vector<core::Exercise> exercises, QWidget*
     m_cards->setSpacing(4);
     const QSize thumb(220, 110);
     m_cards->setIconSize(thumb);
-    m_cards->setGridSize(QSize(thumb.width() + 24, thumb.height() + 5 * fontMetrics().height()));
+    m_cards->setGridSize(QSize(thumb.width() + 24, thumb.height() + 6 * fontMetrics().height()));
     const render::FigureStyle style = render::FigureStyle::screen(palette(), font());
     for (std::size_t i = 0; i < m_exercises.size(); ++i) {
         const core::ExerciseSpec& s = m_exercises[i].spec;
@@ -191,6 +191,9 @@ bool startStudentMode(QMainWindow* window, CaseDocument* doc, const core::Exerci
     dock->setWidget(new TaskPanel(exercise, dock));
     window->addDockWidget(Qt::RightDockWidgetArea, dock);
     dock->show();
+    // The tasks are what the student works on: half the right column, not the little the
+    // results leave (at 1366 x 738 the brief and the first task did not fit).
+    window->resizeDocks({dock}, {window->height() / 2}, Qt::Vertical);
     return true;
 }
 
