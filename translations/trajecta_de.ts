@@ -57,6 +57,46 @@
 <context>
     <name>Diagnostic</name>
     <message>
+        <source>{answer}</source>
+        <translation>{answer}</translation>
+    </message>
+    <message>
+        <source>not answered</source>
+        <translation>nicht beantwortet</translation>
+    </message>
+    <message>
+        <source>not checked</source>
+        <translation>nicht geprüft</translation>
+    </message>
+    <message>
+        <source>correct, within the tolerance of {tolerance}</source>
+        <translation>richtig, innerhalb der Toleranz von {tolerance}</translation>
+    </message>
+    <message>
+        <source>incorrect: outside the tolerance of {tolerance}</source>
+        <translation>falsch: außerhalb der Toleranz von {tolerance}</translation>
+    </message>
+    <message>
+        <source>correct, within the tolerance of {percent} %</source>
+        <translation>richtig, innerhalb der Toleranz von {percent} %</translation>
+    </message>
+    <message>
+        <source>incorrect: outside the tolerance of {percent} %</source>
+        <translation>falsch: außerhalb der Toleranz von {percent} %</translation>
+    </message>
+    <message>
+        <source>{expected} (the model&apos;s answer)</source>
+        <translation>{expected} (die Antwort des Modells)</translation>
+    </message>
+    <message>
+        <source>{truth}, measured: {source}</source>
+        <translation>{truth}, gemessen: {source}</translation>
+    </message>
+    <message>
+        <source>{correct} of {tasks} correct ({checked} checked)</source>
+        <translation>{correct} von {tasks} richtig ({checked} geprüft)</translation>
+    </message>
+    <message>
         <location filename="../core/diagnostics/catalogue.cpp" line="+16"/>
         <location line="+25"/>
         <location line="+56"/>

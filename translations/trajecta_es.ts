@@ -57,6 +57,46 @@
 <context>
     <name>Diagnostic</name>
     <message>
+        <source>{answer}</source>
+        <translation>{answer}</translation>
+    </message>
+    <message>
+        <source>not answered</source>
+        <translation>sin respuesta</translation>
+    </message>
+    <message>
+        <source>not checked</source>
+        <translation>sin comprobar</translation>
+    </message>
+    <message>
+        <source>correct, within the tolerance of {tolerance}</source>
+        <translation>correcta, dentro de la tolerancia de {tolerance}</translation>
+    </message>
+    <message>
+        <source>incorrect: outside the tolerance of {tolerance}</source>
+        <translation>incorrecta: fuera de la tolerancia de {tolerance}</translation>
+    </message>
+    <message>
+        <source>correct, within the tolerance of {percent} %</source>
+        <translation>correcta, dentro de la tolerancia de {percent} %</translation>
+    </message>
+    <message>
+        <source>incorrect: outside the tolerance of {percent} %</source>
+        <translation>incorrecta: fuera de la tolerancia de {percent} %</translation>
+    </message>
+    <message>
+        <source>{expected} (the model&apos;s answer)</source>
+        <translation>{expected} (la respuesta del modelo)</translation>
+    </message>
+    <message>
+        <source>{truth}, measured: {source}</source>
+        <translation>{truth}, medido: {source}</translation>
+    </message>
+    <message>
+        <source>{correct} of {tasks} correct ({checked} checked)</source>
+        <translation>{correct} de {tasks} correctas ({checked} comprobadas)</translation>
+    </message>
+    <message>
         <location filename="../ui/document/diagnostictext.cpp" line="31"/>
         <source>infinity</source>
         <translation>infinito</translation>

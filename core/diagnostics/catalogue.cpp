@@ -129,6 +129,17 @@ const std::vector<DiagnosticTemplate>& diagnosticCatalogue()
         {"edr.montecarlo.too_many", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "{samples} samples is more than {max}; the Monte Carlo was skipped")},
         {"edr.montecarlo.failed", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "{failed} of {samples} Monte Carlo samples fell on the R0 line, had no PDOF or had an input without a draw inside its physical limits, and were dropped")},
         {"edr.montecarlo.no_sample", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "no Monte Carlo sample passed the selection cuts")},
+        // A student's work on an exercise, as its report prints it (exercise/exercise.h).
+        {"exercise.work.answer", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "{answer}")},
+        {"exercise.work.unanswered", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "not answered")},
+        {"exercise.work.unchecked", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "not checked")},
+        {"exercise.work.correct", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "correct, within the tolerance of {tolerance}")},
+        {"exercise.work.incorrect", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "incorrect: outside the tolerance of {tolerance}")},
+        {"exercise.work.correct_relative", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "correct, within the tolerance of {percent} %")},
+        {"exercise.work.incorrect_relative", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "incorrect: outside the tolerance of {percent} %")},
+        {"exercise.work.expected", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "{expected} (the model's answer)")},
+        {"exercise.work.truth", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "{truth}, measured: {source}")},
+        {"exercise.work.score", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "{correct} of {tasks} correct ({checked} checked)")},
     };
     // clang-format on
     return catalogue;

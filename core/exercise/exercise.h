@@ -13,6 +13,7 @@
 #include "analysis/caseanalysis.h"
 #include "casefile/casefile.h"
 #include "casefile/jsonreader.h"
+#include "diagnostics/diagnostic.h"
 #include "units/quantity.h"
 #include "units/units.h"
 
@@ -245,19 +246,21 @@ std::string exerciseTaskUnit(const ExerciseTask& task, UnitSystem units);
 /// A student's work on one task as a report prints it, worded here so that every front end
 /// says the same. Empty `expected` and `truth` unless the task was revealed, and no error
 /// of a checked answer (the answer and its error would give the expected answer away).
+/// The lines are notes of the diagnostic catalogue ("exercise.work.*"), which each front end
+/// words in its language and units (output/diagnostictext.h, the desktop's translation).
 struct ExerciseTaskReport {
     std::string id, question;
-    std::string answer;   ///< "31.0 mph", or "not answered"
-    std::string grade;    ///< "correct", "incorrect: outside the tolerance of 3 %", "not checked"
-    std::string expected; ///< "31.50 mph (the model's answer)", when revealed
-    std::string truth;    ///< "31.5 mph, measured: <source>", when revealed and given
+    Diagnostic answer; ///< "31.00 mph", or "not answered"
+    Diagnostic grade;  ///< "correct, within the tolerance of 3 %", "incorrect: ...", "not checked"
+    std::optional<Diagnostic> expected; ///< "31.50 mph (the model's answer)", when revealed
+    std::optional<Diagnostic> truth;    ///< "31.50 mph, measured: <source>", revealed and given
 };
 
 /// The work on an exercise: its brief, each task, and the score of the checked tasks.
 struct ExerciseReport {
     std::string title, brief;
     std::vector<ExerciseTaskReport> tasks;
-    std::string score; ///< "2 of 3 tasks checked correct"
+    Diagnostic score; ///< "2 of 3 correct (2 checked)"
 };
 
 /// The student's state of a task for exerciseReport().

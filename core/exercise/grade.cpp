@@ -192,6 +192,9 @@ ExerciseGrade gradeExercise(const Exercise& e, const std::map<std::string, doubl
 ExerciseReport exerciseReport(const Exercise& e, const std::vector<ExerciseTaskWork>& work,
                               UnitSystem units)
 {
+    const auto note = [](const char* code, std::vector<DiagnosticArg> args = {}) {
+        return Diagnostic{code, Severity::Note, {}, std::move(args)};
+    };
     ExerciseReport r;
     r.title = e.spec.title;
     r.brief = e.spec.brief;
@@ -200,32 +203,41 @@ ExerciseReport exerciseReport(const Exercise& e, const std::vector<ExerciseTaskW
         const ExerciseTask& t = e.spec.tasks[i];
         const ExerciseTaskWork w = i < work.size() ? work[i] : ExerciseTaskWork{};
         const std::string unit = exerciseTaskUnit(t, units);
-        const auto value = [&unit](double si) { return formatQuantity(si, unit, 2); };
+        // A value in the task's unit with two decimals.
+        const auto value = [&](const char* name, double si) {
+            return DiagnosticArg::quantity(name, si, t.ask.dimension, t.ask.style).fixed(2, unit);
+        };
         ExerciseTaskReport tr;
         tr.id = t.id;
         tr.question = t.question;
-        tr.answer = w.answer ? value(*w.answer) : "not answered";
+        tr.answer = w.answer ? note("exercise.work.answer", {value("answer", *w.answer)})
+                             : note("exercise.work.unanswered");
         if (w.checked && w.answer && w.expected) {
             ++checked;
             const bool ok = std::abs(*w.answer - *w.expected) <= t.tolerance.at(*w.expected);
             correct += ok ? 1 : 0;
-            const std::string tolerance =
-                t.tolerance.relative ? formatNumber(t.tolerance.value * 100.0) + " %"
-                                     : value(t.tolerance.value);
-            tr.grade = ok ? "correct, within the tolerance of " + tolerance
-                          : "incorrect: outside the tolerance of " + tolerance;
+            if (t.tolerance.relative)
+                tr.grade = note(ok ? "exercise.work.correct_relative"
+                                   : "exercise.work.incorrect_relative",
+                                {DiagnosticArg::number("percent", t.tolerance.value * 100.0)});
+            else
+                tr.grade = note(ok ? "exercise.work.correct" : "exercise.work.incorrect",
+                                {value("tolerance", t.tolerance.value)});
         } else {
-            tr.grade = "not checked";
+            tr.grade = note("exercise.work.unchecked");
         }
         if (w.revealed && w.expected) {
-            tr.expected = value(*w.expected) + " (the model's answer)";
+            tr.expected = note("exercise.work.expected", {value("expected", *w.expected)});
             if (t.truth)
-                tr.truth = value(t.truth->value.si) + ", measured: " + t.truth->source;
+                tr.truth = note("exercise.work.truth",
+                                {value("truth", t.truth->value.si),
+                                 DiagnosticArg::textArg("source", t.truth->source)});
         }
         r.tasks.push_back(std::move(tr));
     }
-    r.score = std::to_string(correct) + " of " + std::to_string(e.spec.tasks.size()) +
-              " tasks correct (" + std::to_string(checked) + " checked)";
+    r.score = note("exercise.work.score", {DiagnosticArg::count("correct", correct),
+                                           DiagnosticArg::count("tasks", e.spec.tasks.size()),
+                                           DiagnosticArg::count("checked", checked)});
     return r;
 }
 

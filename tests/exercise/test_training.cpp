@@ -512,7 +512,7 @@ void TestTraining::reportHasTheWorkAndNoSecret()
             QByteArray::fromStdString(e.spec.tasks[0].question).left(30)));
         QVERIFY2(text.contains("not answered") && text.contains("not checked"),
                  text.mid(text.indexOf("\nExercise"), 1500).constData());
-        QVERIFY(text.contains("0 of 1 tasks correct (0 checked)"));
+        QVERIFY(text.contains("0 of 1 correct (0 checked)"));
         noSecret(text);
         const double expected = core::expectedAnswers(e).at(0);
         const double answer = expected + 0.6 * e.spec.tasks[0].tolerance.at(expected);
@@ -521,7 +521,7 @@ void TestTraining::reportHasTheWorkAndNoSecret()
         panel->check(0);
         text = reportText(window, dir);
         QVERIFY2(text.contains("correct, within the tolerance"), text.constData());
-        QVERIFY(text.contains("1 of 1 tasks correct (1 checked)"));
+        QVERIFY(text.contains("1 of 1 correct (1 checked)"));
         QVERIFY(!foundForm(text, answer, core::Dimension::Speed).isEmpty());
         noSecret(text);
         panel->reveal(0);
@@ -545,7 +545,7 @@ void TestTraining::reportHasTheWorkAndNoSecret()
         p.start(QStringLiteral("pdftotext"), {QStringLiteral("-raw"), pdf, QStringLiteral("-")});
         QVERIFY(p.waitForFinished(60000));
         const QByteArray text = p.readAllStandardOutput().simplified();
-        QVERIFY(text.contains("Score: 0 of 2 tasks correct (0 checked)"));
+        QVERIFY(text.contains("Score: 0 of 2 correct (0 checked)"));
         QVERIFY(text.contains(QByteArray::fromStdString(e.spec.tasks[1].question).left(30)));
     }
     {

@@ -22,6 +22,7 @@
 #include "document/unitformat.h"
 #include "render/displayunits.h"
 #include "report/reporttext.h"
+#include "training/traininggallery.h"
 #include "report/reportwriter.h"
 
 #include <QAction>
@@ -211,6 +212,7 @@ private slots:
     void catalogueLoads_data();
     void catalogueLoads();
     void numbersFollowTheChosenLanguage();
+    void exerciseWorkIsTranslated();
     void mainWindowSpeaksTheLanguage_data();
     void mainWindowSpeaksTheLanguage();
     void languageSwitchesLive();
@@ -256,6 +258,35 @@ void TestTranslations::numbersFollowTheChosenLanguage()
     QCOMPARE(trajecta::render::numberText(1234.5, 2), QStringLiteral("1234.50"));
     installTranslators(QString());
     QCOMPARE(QLocale().name(), QLocale::system().name());
+}
+
+// The report's Exercise section is worded by the core as catalogue notes, so that a report
+// made in German grades in German.
+void TestTranslations::exerciseWorkIsTranslated()
+{
+    const std::vector<core::Exercise> all = trajecta::ui::bundledExercises();
+    QVERIFY(!all.empty());
+    const core::Exercise& e = all.front();
+    std::vector<core::ExerciseTaskWork> work(e.spec.tasks.size());
+    work[0].answer = 10.0;
+    work[0].checked = true;
+    work[0].expected = 10.0;
+    const core::ExerciseReport r = core::exerciseReport(e, work, core::UnitSystem::Metric);
+    installTranslators(QStringLiteral("de"));
+    const QString grade = trajecta::ui::diagnosticMessage(r.tasks[0].grade, core::UnitSystem::Metric);
+    QVERIFY2(grade.startsWith(QStringLiteral("richtig, innerhalb der Toleranz von")),
+             qPrintable(grade));
+    QVERIFY(trajecta::ui::diagnosticMessage(r.score, core::UnitSystem::Metric)
+                .startsWith(QStringLiteral("1 von ")));
+    if (r.tasks.size() > 1)
+        QCOMPARE(trajecta::ui::diagnosticMessage(r.tasks[1].answer, core::UnitSystem::Metric),
+                 QStringLiteral("nicht beantwortet"));
+    installTranslators(QStringLiteral("en"));
+    const QString answer =
+        trajecta::ui::diagnosticMessage(r.tasks[0].answer, core::UnitSystem::Metric);
+    QVERIFY2(!answer.isEmpty() && !answer.contains(QLatin1Char('{')) &&
+                 answer.contains(QRegularExpression(QStringLiteral("^[0-9.]+ \\S+$"))),
+             qPrintable(answer));
 }
 
 void TestTranslations::cleanup()

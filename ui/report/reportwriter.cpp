@@ -9,6 +9,7 @@
 #include "report/edrsection.h"
 #include "report/pedestriansection.h"
 #include "report/reportlayout.h"
+#include "document/diagnostictext.h"
 #include "report/reporttext.h"
 
 #include <QBuffer>
@@ -200,13 +201,14 @@ void ReportWriter::Impl::exercise(ReportLayout& l) const
     t.weights = {0.5, 2.4, 1.3, 1.4, 1.2, 1.8};
     for (std::size_t i = 0; i < e.tasks.size(); ++i) {
         const core::ExerciseTaskReport& task = e.tasks[i];
-        const QString none = QStringLiteral("\u2014");
-        t.rows.push_back({QString::number(i + 1), qs(task.question), qs(task.answer),
-                          qs(task.grade), task.expected.empty() ? none : qs(task.expected),
-                          task.truth.empty() ? none : qs(task.truth)});
+        const auto words = [this](const std::optional<core::Diagnostic>& d) {
+            return d ? diagnosticMessage(*d, units) : QStringLiteral("\u2014");
+        };
+        t.rows.push_back({QString::number(i + 1), qs(task.question), words(task.answer),
+                          words(task.grade), words(task.expected), words(task.truth)});
     }
     l.table(t);
-    l.paragraph(tr("Score: %1").arg(qs(e.score)));
+    l.paragraph(tr("Score: %1").arg(diagnosticMessage(e.score, units)));
 }
 
 void ReportWriter::Impl::layout(ReportLayout& l) const
