@@ -97,6 +97,66 @@
         <translation>{correct} von {tasks} richtig ({checked} geprüft)</translation>
     </message>
     <message>
+        <source>title: &quot;{printed}&quot; gives away hidden input {input} (the student&apos;s copy keeps this text)</source>
+        <translation>Titel: „{printed}“ verrät die verborgene Eingabe {input} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>title: &quot;{printed}&quot; gives away the measured truth of task {truthTask} (the student&apos;s copy keeps this text)</source>
+        <translation>Titel: „{printed}“ verrät den gemessenen wahren Wert der Aufgabe {truthTask} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>title: &quot;{printed}&quot; gives away the known true value edr.known.{known} (the student&apos;s copy keeps this text)</source>
+        <translation>Titel: „{printed}“ verrät den bekannten wahren Wert edr.known.{known} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>notes: &quot;{printed}&quot; gives away hidden input {input} (the student&apos;s copy keeps this text)</source>
+        <translation>Anmerkungen: „{printed}“ verrät die verborgene Eingabe {input} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>notes: &quot;{printed}&quot; gives away the measured truth of task {truthTask} (the student&apos;s copy keeps this text)</source>
+        <translation>Anmerkungen: „{printed}“ verrät den gemessenen wahren Wert der Aufgabe {truthTask} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>notes: &quot;{printed}&quot; gives away the known true value edr.known.{known} (the student&apos;s copy keeps this text)</source>
+        <translation>Anmerkungen: „{printed}“ verrät den bekannten wahren Wert edr.known.{known} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>brief: &quot;{printed}&quot; gives away hidden input {input} (the student&apos;s copy keeps this text)</source>
+        <translation>Aufgabenstellung: „{printed}“ verrät die verborgene Eingabe {input} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>brief: &quot;{printed}&quot; gives away the measured truth of task {truthTask} (the student&apos;s copy keeps this text)</source>
+        <translation>Aufgabenstellung: „{printed}“ verrät den gemessenen wahren Wert der Aufgabe {truthTask} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>brief: &quot;{printed}&quot; gives away the known true value edr.known.{known} (the student&apos;s copy keeps this text)</source>
+        <translation>Aufgabenstellung: „{printed}“ verrät den bekannten wahren Wert edr.known.{known} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>task {task}, question: &quot;{printed}&quot; gives away hidden input {input} (the student&apos;s copy keeps this text)</source>
+        <translation>Aufgabe {task}, Frage: „{printed}“ verrät die verborgene Eingabe {input} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>task {task}, question: &quot;{printed}&quot; gives away the measured truth of task {truthTask} (the student&apos;s copy keeps this text)</source>
+        <translation>Aufgabe {task}, Frage: „{printed}“ verrät den gemessenen wahren Wert der Aufgabe {truthTask} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>task {task}, question: &quot;{printed}&quot; gives away the known true value edr.known.{known} (the student&apos;s copy keeps this text)</source>
+        <translation>Aufgabe {task}, Frage: „{printed}“ verrät den bekannten wahren Wert edr.known.{known} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>task {task}, hint {hint}: &quot;{printed}&quot; gives away hidden input {input} (the student&apos;s copy keeps this text)</source>
+        <translation>Aufgabe {task}, Hinweis {hint}: „{printed}“ verrät die verborgene Eingabe {input} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>task {task}, hint {hint}: &quot;{printed}&quot; gives away the measured truth of task {truthTask} (the student&apos;s copy keeps this text)</source>
+        <translation>Aufgabe {task}, Hinweis {hint}: „{printed}“ verrät den gemessenen wahren Wert der Aufgabe {truthTask} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
+        <source>task {task}, hint {hint}: &quot;{printed}&quot; gives away the known true value edr.known.{known} (the student&apos;s copy keeps this text)</source>
+        <translation>Aufgabe {task}, Hinweis {hint}: „{printed}“ verrät den bekannten wahren Wert edr.known.{known} (die Kopie für Lernende behält diesen Text)</translation>
+    </message>
+    <message>
         <location filename="../core/diagnostics/catalogue.cpp" line="+16"/>
         <location line="+25"/>
         <location line="+56"/>

@@ -97,6 +97,66 @@
         <translation>{correct} de {tasks} correctas ({checked} comprobadas)</translation>
     </message>
     <message>
+        <source>title: &quot;{printed}&quot; gives away hidden input {input} (the student&apos;s copy keeps this text)</source>
+        <translation>título: «{printed}» revela la entrada oculta {input} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>title: &quot;{printed}&quot; gives away the measured truth of task {truthTask} (the student&apos;s copy keeps this text)</source>
+        <translation>título: «{printed}» revela el valor real medido de la tarea {truthTask} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>title: &quot;{printed}&quot; gives away the known true value edr.known.{known} (the student&apos;s copy keeps this text)</source>
+        <translation>título: «{printed}» revela el valor real conocido edr.known.{known} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>notes: &quot;{printed}&quot; gives away hidden input {input} (the student&apos;s copy keeps this text)</source>
+        <translation>notas: «{printed}» revela la entrada oculta {input} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>notes: &quot;{printed}&quot; gives away the measured truth of task {truthTask} (the student&apos;s copy keeps this text)</source>
+        <translation>notas: «{printed}» revela el valor real medido de la tarea {truthTask} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>notes: &quot;{printed}&quot; gives away the known true value edr.known.{known} (the student&apos;s copy keeps this text)</source>
+        <translation>notas: «{printed}» revela el valor real conocido edr.known.{known} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>brief: &quot;{printed}&quot; gives away hidden input {input} (the student&apos;s copy keeps this text)</source>
+        <translation>enunciado: «{printed}» revela la entrada oculta {input} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>brief: &quot;{printed}&quot; gives away the measured truth of task {truthTask} (the student&apos;s copy keeps this text)</source>
+        <translation>enunciado: «{printed}» revela el valor real medido de la tarea {truthTask} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>brief: &quot;{printed}&quot; gives away the known true value edr.known.{known} (the student&apos;s copy keeps this text)</source>
+        <translation>enunciado: «{printed}» revela el valor real conocido edr.known.{known} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>task {task}, question: &quot;{printed}&quot; gives away hidden input {input} (the student&apos;s copy keeps this text)</source>
+        <translation>tarea {task}, pregunta: «{printed}» revela la entrada oculta {input} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>task {task}, question: &quot;{printed}&quot; gives away the measured truth of task {truthTask} (the student&apos;s copy keeps this text)</source>
+        <translation>tarea {task}, pregunta: «{printed}» revela el valor real medido de la tarea {truthTask} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>task {task}, question: &quot;{printed}&quot; gives away the known true value edr.known.{known} (the student&apos;s copy keeps this text)</source>
+        <translation>tarea {task}, pregunta: «{printed}» revela el valor real conocido edr.known.{known} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>task {task}, hint {hint}: &quot;{printed}&quot; gives away hidden input {input} (the student&apos;s copy keeps this text)</source>
+        <translation>tarea {task}, pista {hint}: «{printed}» revela la entrada oculta {input} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>task {task}, hint {hint}: &quot;{printed}&quot; gives away the measured truth of task {truthTask} (the student&apos;s copy keeps this text)</source>
+        <translation>tarea {task}, pista {hint}: «{printed}» revela el valor real medido de la tarea {truthTask} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
+        <source>task {task}, hint {hint}: &quot;{printed}&quot; gives away the known true value edr.known.{known} (the student&apos;s copy keeps this text)</source>
+        <translation>tarea {task}, pista {hint}: «{printed}» revela el valor real conocido edr.known.{known} (la copia del alumno conserva este texto)</translation>
+    </message>
+    <message>
         <location filename="../ui/document/diagnostictext.cpp" line="31"/>
         <source>infinity</source>
         <translation>infinito</translation>

@@ -7,6 +7,7 @@
 #include "arguments.h"
 #include "exercise/exercise.h"
 #include "exercise/exercisejson.h"
+#include "output/diagnostictext.h"
 #include "output/json.h"
 #include "units/regularfile.h"
 
@@ -242,9 +243,11 @@ int stripCommand(const ExerciseArguments& a)
         throw UsageError{"exercise strip: -o '" + a.output +
                          "' is the trainer's copy itself; expected another file"};
     const core::Exercise e = core::readExerciseFile(a.file);
-    // The free text the copy keeps may still print a secret: written, with a warning each.
+    // The free text the copy keeps may still print a secret: written, with a warning each,
+    // in the core's English wording of its catalogue note.
     for (const core::ExerciseLeak& leak : core::exerciseSecretsInText(e))
-        std::cerr << "trajecta-cli: warning: " << leak.describe() << '\n';
+        std::cerr << "trajecta-cli: warning: " << core::diagnosticText(leak.note, e.c.units)
+                  << '\n';
     try {
         core::writeExerciseFile(core::stripExercise(e, a.keepRequests), a.output);
     } catch (const std::runtime_error& err) {

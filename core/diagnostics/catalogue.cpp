@@ -140,6 +140,23 @@ const std::vector<DiagnosticTemplate>& diagnosticCatalogue()
         {"exercise.work.expected", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "{expected} (the model's answer)")},
         {"exercise.work.truth", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "{truth}, measured: {source}")},
         {"exercise.work.score", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "{correct} of {tasks} correct ({checked} checked)")},
+        // Free text a student's copy keeps that gives a secret away (exercise/exercise.h,
+        // exerciseSecretsInText): one note for each text and secret.
+        {"exercise.leak.title.hidden_input", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "title: \"{printed}\" gives away hidden input {input} (the student's copy keeps this text)")},
+        {"exercise.leak.title.truth", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "title: \"{printed}\" gives away the measured truth of task {truthTask} (the student's copy keeps this text)")},
+        {"exercise.leak.title.known", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "title: \"{printed}\" gives away the known true value edr.known.{known} (the student's copy keeps this text)")},
+        {"exercise.leak.notes.hidden_input", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "notes: \"{printed}\" gives away hidden input {input} (the student's copy keeps this text)")},
+        {"exercise.leak.notes.truth", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "notes: \"{printed}\" gives away the measured truth of task {truthTask} (the student's copy keeps this text)")},
+        {"exercise.leak.notes.known", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "notes: \"{printed}\" gives away the known true value edr.known.{known} (the student's copy keeps this text)")},
+        {"exercise.leak.brief.hidden_input", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "brief: \"{printed}\" gives away hidden input {input} (the student's copy keeps this text)")},
+        {"exercise.leak.brief.truth", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "brief: \"{printed}\" gives away the measured truth of task {truthTask} (the student's copy keeps this text)")},
+        {"exercise.leak.brief.known", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "brief: \"{printed}\" gives away the known true value edr.known.{known} (the student's copy keeps this text)")},
+        {"exercise.leak.question.hidden_input", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "task {task}, question: \"{printed}\" gives away hidden input {input} (the student's copy keeps this text)")},
+        {"exercise.leak.question.truth", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "task {task}, question: \"{printed}\" gives away the measured truth of task {truthTask} (the student's copy keeps this text)")},
+        {"exercise.leak.question.known", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "task {task}, question: \"{printed}\" gives away the known true value edr.known.{known} (the student's copy keeps this text)")},
+        {"exercise.leak.hint.hidden_input", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "task {task}, hint {hint}: \"{printed}\" gives away hidden input {input} (the student's copy keeps this text)")},
+        {"exercise.leak.hint.truth", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "task {task}, hint {hint}: \"{printed}\" gives away the measured truth of task {truthTask} (the student's copy keeps this text)")},
+        {"exercise.leak.hint.known", TRAJECTA_TRANSLATE_NOOP("Diagnostic", "task {task}, hint {hint}: \"{printed}\" gives away the known true value edr.known.{known} (the student's copy keeps this text)")},
     };
     // clang-format on
     return catalogue;

@@ -168,13 +168,40 @@ Exercise makeExercise(const Case& c, const ExerciseSpec& spec);
 /// what they need, such as the fit's bounds).
 Exercise stripExercise(const Exercise& e, bool keepRequests = true);
 
-/// A secret that text the student reads would give away.
+/// Free text a student's copy keeps (exerciseSecretsInText).
+enum class ExerciseTextField {
+    Title,    ///< the case's title
+    Notes,    ///< the case's notes
+    Brief,    ///< exercise.brief
+    Question, ///< a task's question
+    Hint,     ///< one of a task's hints
+};
+
+/// A secret the student's copy removes.
+enum class ExerciseSecretKind {
+    HiddenInput, ///< a hidden input's value
+    Truth,       ///< a task's measured truth
+    KnownValue,  ///< an EDR known true value (edr.known)
+};
+
+/// A secret that text the student reads would give away. `note` says it: a warning of the
+/// diagnostic catalogue, "exercise.leak.<field>.<secret>" ("exercise.leak.hint.truth": "task
+/// {task}, hint {hint}: "{printed}" gives away the measured truth of task {truthTask} (the
+/// student's copy keeps this text)"), located at the text's JSON pointer
+/// ("/exercise/tasks/0/hints/1"), which each front end words in its language
+/// (core::diagnosticEnglish, the desktop's translation of the catalogue).
 struct ExerciseLeak {
-    std::string field;   ///< "notes", "exercise.brief", "task closing hint 1"
-    std::string printed; ///< the text found ("27 mph")
-    std::string secret;  ///< "the measured truth of task closing", "hidden input vc0"
-    /// One line: "notes: \"27 mph\" gives away the measured truth of task closing (...)".
-    std::string describe() const;
+    ExerciseTextField field = ExerciseTextField::Notes;
+    std::string task;     ///< Question, Hint: the id of the task the text belongs to
+    std::size_t hint = 0; ///< Hint: its number, from 1
+    std::string printed;  ///< the text found ("27 mph")
+    ExerciseSecretKind secret = ExerciseSecretKind::HiddenInput;
+    /// The secret's name: the hidden input ("vc0"), the task of the truth ("closing"), the
+    /// known value's key ("closing_speed").
+    std::string name;
+    /// Arguments "printed", "task" and "hint" (Question, Hint), and "input", "truthTask" or
+    /// "known" by the secret (text arguments; the hint a count).
+    Diagnostic note;
 };
 
 /// Where a student's copy would still give a secret away (docs/exercises.md, "Secrets in

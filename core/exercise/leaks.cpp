@@ -17,7 +17,8 @@ namespace trajecta::core {
 namespace {
 
 struct Secret {
-    std::string what; ///< "hidden input vc0", "the measured truth of task closing"
+    ExerciseSecretKind kind;
+    std::string name; ///< "vc0", the truth's task id, "closing_speed"
     double si;
     Dimension dimension;
 };
@@ -30,12 +31,13 @@ std::vector<Secret> secretsOf(const Exercise& e)
             const auto it = e.c.pedestrian->inputs.find(name);
             const PedestrianInputInfo* info = findPedestrianInput(name);
             if (it != e.c.pedestrian->inputs.end() && info)
-                out.push_back({"hidden input " + name, it->second.si(), info->dimension});
+                out.push_back({ExerciseSecretKind::HiddenInput, name, it->second.si(),
+                               info->dimension});
         }
     for (const ExerciseTask& t : e.spec.tasks)
         if (t.truth)
             out.push_back(
-                {"the measured truth of task " + t.id, t.truth->value.si, t.ask.dimension});
+                {ExerciseSecretKind::Truth, t.id, t.truth->value.si, t.ask.dimension});
     if (e.c.edr) {
         const EdrKnownValues& k = e.c.edr->known;
         const std::pair<const std::optional<Quantity>*, const char*> known[] = {
@@ -45,8 +47,7 @@ std::vector<Secret> secretsOf(const Exercise& e)
             {&k.closingSpeed, "closing_speed"}};
         for (const auto& [q, key] : known)
             if (*q)
-                out.push_back({std::string("the known true value edr.known.") + key, (*q)->si,
-                               Dimension::Speed});
+                out.push_back({ExerciseSecretKind::KnownValue, key, (*q)->si, Dimension::Speed});
     }
     return out;
 }
@@ -139,33 +140,92 @@ bool prints(const Printed& p, const Secret& secret)
     return std::abs(v - p.value) <= half * (1.0 + 1e-9) + 1e-12 * v;
 }
 
+/// A text the student's copy keeps, and where it is.
+struct Field {
+    ExerciseTextField kind;
+    std::string task;
+    std::size_t hint; ///< from 1
+    std::string pointer;
+    const std::string* text;
+};
+
+/// The catalogue code of a leak: "exercise.leak.<field>.<secret>".
+std::string leakCode(ExerciseTextField field, ExerciseSecretKind secret)
+{
+    std::string code = "exercise.leak.";
+    switch (field) {
+    case ExerciseTextField::Title:
+        code += "title";
+        break;
+    case ExerciseTextField::Notes:
+        code += "notes";
+        break;
+    case ExerciseTextField::Brief:
+        code += "brief";
+        break;
+    case ExerciseTextField::Question:
+        code += "question";
+        break;
+    case ExerciseTextField::Hint:
+        code += "hint";
+        break;
+    }
+    switch (secret) {
+    case ExerciseSecretKind::HiddenInput:
+        return code + ".hidden_input";
+    case ExerciseSecretKind::Truth:
+        return code + ".truth";
+    case ExerciseSecretKind::KnownValue:
+        return code + ".known";
+    }
+    return code;
+}
+
+ExerciseLeak leak(const Field& f, const Printed& p, const Secret& s)
+{
+    ExerciseLeak l;
+    l.field = f.kind;
+    l.task = f.task;
+    l.hint = f.hint;
+    l.printed = p.text;
+    l.secret = s.kind;
+    l.name = s.name;
+    l.note = Diagnostic{leakCode(f.kind, s.kind), Severity::Warning, f.pointer, {}};
+    l.note.args.push_back(DiagnosticArg::textArg("printed", p.text));
+    if (f.kind == ExerciseTextField::Question || f.kind == ExerciseTextField::Hint)
+        l.note.args.push_back(DiagnosticArg::textArg("task", f.task));
+    if (f.kind == ExerciseTextField::Hint)
+        l.note.args.push_back(DiagnosticArg::count("hint", f.hint));
+    const char* secretArg = s.kind == ExerciseSecretKind::HiddenInput ? "input"
+                            : s.kind == ExerciseSecretKind::Truth     ? "truthTask"
+                                                                      : "known";
+    l.note.args.push_back(DiagnosticArg::textArg(secretArg, s.name));
+    return l;
+}
+
 } // namespace
 
 std::vector<ExerciseLeak> exerciseSecretsInText(const Exercise& e)
 {
-    std::vector<std::pair<std::string, const std::string*>> fields{
-        {"title", &e.c.title}, {"notes", &e.c.notes}, {"exercise.brief", &e.spec.brief}};
+    std::vector<Field> fields{{ExerciseTextField::Title, {}, 0, "/title", &e.c.title},
+                              {ExerciseTextField::Notes, {}, 0, "/notes", &e.c.notes},
+                              {ExerciseTextField::Brief, {}, 0, "/exercise/brief", &e.spec.brief}};
     for (std::size_t t = 0; t < e.spec.tasks.size(); ++t) {
         const ExerciseTask& task = e.spec.tasks[t];
-        fields.push_back({"task " + task.id + " question", &task.question});
+        const std::string at = "/exercise/tasks/" + std::to_string(t);
+        fields.push_back({ExerciseTextField::Question, task.id, 0, at + "/question", &task.question});
         for (std::size_t h = 0; h < task.hints.size(); ++h)
-            fields.push_back({"task " + task.id + " hint " + std::to_string(h + 1),
-                              &task.hints[h]});
+            fields.push_back({ExerciseTextField::Hint, task.id, h + 1,
+                              at + "/hints/" + std::to_string(h), &task.hints[h]});
     }
     const std::vector<Secret> secrets = secretsOf(e);
     std::vector<ExerciseLeak> out;
-    for (const auto& [field, text] : fields)
-        for (const Printed& p : numbersIn(*text))
+    for (const Field& f : fields)
+        for (const Printed& p : numbersIn(*f.text))
             for (const Secret& s : secrets)
                 if (prints(p, s))
-                    out.push_back({field, p.text, s.what});
+                    out.push_back(leak(f, p, s));
     return out;
-}
-
-std::string ExerciseLeak::describe() const
-{
-    return field + ": \"" + printed + "\" gives away " + secret +
-           " (the student's copy keeps this text)";
 }
 
 } // namespace trajecta::core

@@ -10,6 +10,7 @@
 #include "exercise/secretsearch.h"
 
 #include "casefile/casefile.h"
+#include "diagnostics/text.h"
 #include "exercise/exercise.h"
 #include "exercise/exercisejson.h"
 #include "units/units.h"
@@ -626,18 +627,56 @@ void TestExercise::secretsInTheTextAreFound()
     e.spec.tasks.front().hints.push_back("About " + core::formatQuantity(vc0, "km/h", 0) + ".");
     std::vector<core::ExerciseLeak> leaks = core::exerciseSecretsInText(e);
     // Each text gives vc0 away (and the task's measured truth, where it prints the same).
-    std::set<std::string> fields;
-    bool hidden = false;
+    // Every leak is a catalogue note worded by the core: its code names the text and the
+    // secret, its arguments the text's task and hint and the secret's name, its location the
+    // text's place in the file.
+    const core::ExerciseTask& task = e.spec.tasks.front();
+    std::set<std::string> codes;
+    bool hidden = false, hinted = false;
     for (const core::ExerciseLeak& l : leaks) {
-        fields.insert(l.field);
-        hidden = hidden || (l.field == "notes" && l.secret == "hidden input vc0" &&
-                            l.printed == core::formatQuantity(vc0, "mph", 1));
+        codes.insert(l.note.code);
+        QCOMPARE(l.note.severity, core::Severity::Warning);
+        QVERIFY(l.note.arg("printed") && l.note.arg("printed")->text == l.printed);
+        const std::string english =
+            core::diagnosticEnglish(l.note, core::UnitSystem::Imperial);
+        QVERIFY2(std::string_view(core::diagnosticTemplate(l.note.code)) != l.note.code,
+                 l.note.code.c_str()); // in the catalogue
+        QVERIFY2(english.find('{') == std::string::npos, english.c_str());
+        if (l.field == core::ExerciseTextField::Notes &&
+            l.secret == core::ExerciseSecretKind::HiddenInput) {
+            hidden = true;
+            QCOMPARE(l.note.code, std::string("exercise.leak.notes.hidden_input"));
+            QCOMPARE(l.note.location, std::string("/notes"));
+            QCOMPARE(l.name, std::string("vc0"));
+            QCOMPARE(l.printed, core::formatQuantity(vc0, "mph", 1));
+            QVERIFY(l.note.arg("input") && l.note.arg("input")->text == "vc0");
+            QVERIFY(!l.note.arg("task") && !l.note.arg("hint"));
+            QCOMPARE(english, "notes: \"" + l.printed +
+                                  "\" gives away hidden input vc0 (the student's copy keeps "
+                                  "this text)");
+        }
+        if (l.field == core::ExerciseTextField::Hint) {
+            hinted = true;
+            QCOMPARE(l.task, task.id);
+            QCOMPARE(l.hint, task.hints.size());
+            QCOMPARE(l.note.location, "/exercise/tasks/0/hints/" +
+                                          std::to_string(task.hints.size() - 1));
+            QVERIFY(l.note.arg("task") && l.note.arg("task")->text == task.id);
+            const core::DiagnosticArg* h = l.note.arg("hint");
+            QVERIFY(h && h->kind == core::DiagnosticArg::Kind::Count &&
+                    h->value == double(task.hints.size()));
+            QVERIFY2(english.rfind("task " + task.id + ", hint " +
+                                       std::to_string(task.hints.size()) + ": \"",
+                                   0) == 0,
+                     english.c_str());
+        }
     }
     QVERIFY(hidden);
-    const std::string hint = "task " + e.spec.tasks.front().id + " hint " +
-                             std::to_string(e.spec.tasks.front().hints.size());
-    QCOMPARE(fields, (std::set<std::string>{"notes", hint}));
-    QVERIFY(QString::fromStdString(leaks[0].describe()).startsWith("notes: \""));
+    QVERIFY(hinted);
+    QVERIFY(codes.count("exercise.leak.hint.hidden_input"));
+    for (const std::string& c : codes)
+        QVERIFY2(c.rfind("exercise.leak.notes.", 0) == 0 || c.rfind("exercise.leak.hint.", 0) == 0,
+                 c.c_str());
     // One digit more than the value has, and it is another number.
     e.c.notes = "the car was at " + core::formatQuantity(vc0 * 1.01, "mph", 2);
     e.spec.tasks.front().hints.pop_back();
@@ -653,9 +692,14 @@ void TestExercise::secretsInTheTextAreFound()
     QVERIFY(!leaks.empty());
     bool known = false;
     for (const core::ExerciseLeak& l : leaks) {
-        QCOMPARE(l.field, std::string("notes"));
+        QCOMPARE(l.field, core::ExerciseTextField::Notes);
         QCOMPARE(l.printed, std::string("27 mph"));
-        known = known || l.secret == "the known true value edr.known.closing_speed";
+        if (l.secret == core::ExerciseSecretKind::KnownValue) {
+            known = true;
+            QCOMPARE(l.note.code, std::string("exercise.leak.notes.known"));
+            QCOMPARE(l.name, std::string("closing_speed"));
+            QVERIFY(l.note.arg("known") && l.note.arg("known")->text == "closing_speed");
+        }
     }
     QVERIFY(known);
     QTemporaryDir dir;

@@ -22,6 +22,7 @@
 #include "document/unitformat.h"
 #include "render/displayunits.h"
 #include "report/reporttext.h"
+#include "training/saveexercisedialog.h"
 #include "training/traininggallery.h"
 #include "report/reportwriter.h"
 
@@ -30,7 +31,12 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QHash>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QGroupBox>
 #include <QLabel>
+#include <QLineEdit>
+#include <QPlainTextEdit>
 #include <QLayout>
 #include <QLibraryInfo>
 #include <QMenu>
@@ -213,6 +219,7 @@ private slots:
     void catalogueLoads();
     void numbersFollowTheChosenLanguage();
     void exerciseWorkIsTranslated();
+    void secretsInTextAreTranslated();
     void mainWindowSpeaksTheLanguage_data();
     void mainWindowSpeaksTheLanguage();
     void languageSwitchesLive();
@@ -287,6 +294,82 @@ void TestTranslations::exerciseWorkIsTranslated()
     QVERIFY2(!answer.isEmpty() && !answer.contains(QLatin1Char('{')) &&
                  answer.contains(QRegularExpression(QStringLiteral("^[0-9.]+ \\S+$"))),
              qPrintable(answer));
+}
+
+// What a student's copy's text would give away is worded by the core as catalogue notes
+// (exercise.leak.*), so that Save as Exercise lists it in the interface's language, the
+// text's place ("task closing, hint 1") included; the CLI prints the core's English.
+void TestTranslations::secretsInTextAreTranslated()
+{
+    installTranslators(QStringLiteral("de"));
+    // The IPTM example's notes print the true closing speed, 27 mph; so does a hint.
+    trajecta::ui::SaveExerciseDialog dialog(core::readCaseFile(kIptm.toStdString()));
+    trajecta::ui::ExerciseTaskEditor* t = dialog.addTask();
+    const auto choose = [](QComboBox* box, const char* data) {
+        box->setCurrentIndex(box->findData(QString::fromLatin1(data)));
+        return box->currentIndex() >= 0;
+    };
+    t->id()->setText(QStringLiteral("closing"));
+    t->question()->setPlainText(QStringLiteral("What closing speed does recorder B give?"));
+    QVERIFY(choose(t->kind(), "edr"));
+    QVERIFY(choose(t->name(), "closing_speed"));
+    QVERIFY(choose(t->recorder(), "EDR B"));
+    t->toleranceValue()->setValue(5.0);
+    t->hints()->setPlainText(QStringLiteral("About 27 mph."));
+    t->truth()->setChecked(true);
+    t->truthValue()->setValue(27.0);
+    QVERIFY(choose(t->truthUnit(), "mph"));
+    t->truthSource()->setText(QStringLiteral("IPTM 2018 crash test 3"));
+    dialog.brief()->setPlainText(QStringLiteral("IPTM 2018 test 3: the closing speed."));
+    QString error;
+    QVERIFY2(dialog.exercise(&error), qPrintable(error));
+    const QStringList de = dialog.secretsInText();
+    QVERIFY2(de.contains(QStringLiteral("Anmerkungen: „27 mph“ verrät den gemessenen wahren Wert "
+                                        "der Aufgabe closing (die Kopie für Lernende behält "
+                                        "diesen Text)")),
+             qPrintable(de.join('\n')));
+    QVERIFY2(de.contains(QStringLiteral("Aufgabe closing, Hinweis 1: „27 mph“ verrät den "
+                                        "gemessenen wahren Wert der Aufgabe closing (die Kopie "
+                                        "für Lernende behält diesen Text)")),
+             qPrintable(de.join('\n')));
+    installTranslators(QStringLiteral("en"));
+    QVERIFY2(dialog.secretsInText().contains(
+                 QStringLiteral("task closing, hint 1: \"27 mph\" gives away the measured truth "
+                                "of task closing (the student's copy keeps this text)")),
+             qPrintable(dialog.secretsInText().join('\n')));
+
+    // Every leak note of the catalogue, in both languages: translated, its place worded.
+    std::vector<core::Diagnostic> notes;
+    for (const core::DiagnosticTemplate& x : core::diagnosticCatalogue())
+        if (std::string_view(x.code).rfind("exercise.leak.", 0) == 0)
+            notes.push_back(core::Diagnostic{
+                x.code, core::Severity::Warning, {},
+                {core::DiagnosticArg::textArg("printed", "27 mph"),
+                 core::DiagnosticArg::textArg("task", "closing"), core::DiagnosticArg::count("hint", 2),
+                 core::DiagnosticArg::textArg("input", "vc0"),
+                 core::DiagnosticArg::textArg("truthTask", "closing"),
+                 core::DiagnosticArg::textArg("known", "closing_speed")}});
+    QCOMPARE(notes.size(), std::size_t(15)); // 5 texts, 3 secrets
+    const std::map<QString, QStringList> places{
+        {QStringLiteral("de"),
+         {QStringLiteral("Titel: "), QStringLiteral("Anmerkungen: "),
+          QStringLiteral("Aufgabenstellung: "), QStringLiteral("Aufgabe closing, Frage: "),
+          QStringLiteral("Aufgabe closing, Hinweis 2: ")}},
+        {QStringLiteral("es"),
+         {QStringLiteral("título: "), QStringLiteral("notas: "), QStringLiteral("enunciado: "),
+          QStringLiteral("tarea closing, pregunta: "), QStringLiteral("tarea closing, pista 2: ")}}};
+    for (const auto& [language, starts] : places) {
+        installTranslators(language);
+        for (std::size_t i = 0; i < notes.size(); ++i) {
+            const QString text = trajecta::ui::diagnosticMessage(notes[i], core::UnitSystem::Metric);
+            const QString english =
+                QString::fromStdString(core::diagnosticEnglish(notes[i], core::UnitSystem::Metric));
+            QVERIFY2(text != english && text.startsWith(starts[int(i / 3)]) &&
+                         text.contains(QStringLiteral("27 mph")) &&
+                         !text.contains(QLatin1Char('{')),
+                     qPrintable(language + QStringLiteral(": ") + text));
+        }
+    }
 }
 
 void TestTranslations::cleanup()

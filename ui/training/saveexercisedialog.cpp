@@ -4,6 +4,7 @@
 #include "training/saveexercisedialog.h"
 
 #include "document/casedocument.h"
+#include "document/diagnostictext.h"
 #include "document/filesafety.h"
 #include "document/pulsefiles.h"
 #include "pedestrian/typeone.h"
@@ -640,7 +641,7 @@ QStringList SaveExerciseDialog::secretsInText() const
     QStringList out;
     if (const std::optional<core::Exercise> e = exercise(nullptr))
         for (const core::ExerciseLeak& leak : core::exerciseSecretsInText(*e))
-            out << qs(leak.describe());
+            out << diagnosticMessage(leak.note, e->c.units);
     return out;
 }
 
@@ -699,7 +700,7 @@ void SaveExerciseDialog::chooseAndSave()
         QMessageBox box(QMessageBox::Warning, tr("Save as Exercise"),
                         tr("The student's copy would give secrets away:"),
                         QMessageBox::Save | QMessageBox::Cancel, this);
-        box.setInformativeText(leaks.join('\n'));
+        box.setInformativeText(leaks.join(QStringLiteral("\n\n")));
         box.setDefaultButton(QMessageBox::Cancel);
         if (box.exec() != QMessageBox::Save)
             return;

@@ -134,7 +134,8 @@ public:
     /// every problem by the dialog's field ("Task 2 (speed), tolerance: ...").
     std::optional<core::Exercise> exercise(QString* error) const;
     /// What the student's copy's text would give away (core::exerciseSecretsInText), one
-    /// line each; empty when nothing, or when the exercise cannot be made.
+    /// line each in the interface language (the leaks' catalogue notes); empty when nothing,
+    /// or when the exercise cannot be made.
     QStringList secretsInText() const;
     /// Writes the trainer's copy to `path` (and, when writeStudentCopy() is checked, the
     /// student's copy to studentCopyPath(path)). False with `error` set when the exercise
