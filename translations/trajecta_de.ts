@@ -110,15 +110,15 @@
     </message>
     <message>
         <source>notes: &quot;{printed}&quot; gives away hidden input {input} (the student&apos;s copy keeps this text)</source>
-        <translation>Anmerkungen: „{printed}“ verrät die verborgene Eingabe {input} (die Kopie für Lernende behält diesen Text)</translation>
+        <translation>Notizen: „{printed}“ verrät die verborgene Eingabe {input} (die Kopie für Lernende behält diesen Text)</translation>
     </message>
     <message>
         <source>notes: &quot;{printed}&quot; gives away the measured truth of task {truthTask} (the student&apos;s copy keeps this text)</source>
-        <translation>Anmerkungen: „{printed}“ verrät den gemessenen wahren Wert der Aufgabe {truthTask} (die Kopie für Lernende behält diesen Text)</translation>
+        <translation>Notizen: „{printed}“ verrät den gemessenen wahren Wert der Aufgabe {truthTask} (die Kopie für Lernende behält diesen Text)</translation>
     </message>
     <message>
         <source>notes: &quot;{printed}&quot; gives away the known true value edr.known.{known} (the student&apos;s copy keeps this text)</source>
-        <translation>Anmerkungen: „{printed}“ verrät den bekannten wahren Wert edr.known.{known} (die Kopie für Lernende behält diesen Text)</translation>
+        <translation>Notizen: „{printed}“ verrät den bekannten wahren Wert edr.known.{known} (die Kopie für Lernende behält diesen Text)</translation>
     </message>
     <message>
         <source>brief: &quot;{printed}&quot; gives away hidden input {input} (the student&apos;s copy keeps this text)</source>

@@ -324,7 +324,7 @@ void TestTranslations::secretsInTextAreTranslated()
     QString error;
     QVERIFY2(dialog.exercise(&error), qPrintable(error));
     const QStringList de = dialog.secretsInText();
-    QVERIFY2(de.contains(QStringLiteral("Anmerkungen: „27 mph“ verrät den gemessenen wahren Wert "
+    QVERIFY2(de.contains(QStringLiteral("Notizen: „27 mph“ verrät den gemessenen wahren Wert "
                                         "der Aufgabe closing (die Kopie für Lernende behält "
                                         "diesen Text)")),
              qPrintable(de.join('\n')));
@@ -352,7 +352,7 @@ void TestTranslations::secretsInTextAreTranslated()
     QCOMPARE(notes.size(), std::size_t(15)); // 5 texts, 3 secrets
     const std::map<QString, QStringList> places{
         {QStringLiteral("de"),
-         {QStringLiteral("Titel: "), QStringLiteral("Anmerkungen: "),
+         {QStringLiteral("Titel: "), QStringLiteral("Notizen: "),
           QStringLiteral("Aufgabenstellung: "), QStringLiteral("Aufgabe closing, Frage: "),
           QStringLiteral("Aufgabe closing, Hinweis 2: ")}},
         {QStringLiteral("es"),
