@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -503,9 +504,12 @@ ChunkTally runChunkBlocked(const Kernel& kernel, std::uint64_t seed, std::uint64
 {
     const Kernel k = kernel;
     RandomStream rng(seed, chunk);
-    // Value-initialised once: the block loop reads whole blocks, past n too.
-    auto in = std::make_unique<EdrBlockInputs>();
-    auto out = std::make_unique<EdrBlockOutputs>();
+    // Value-initialised once: the block loop reads whole blocks, past n too. On the stack
+    // (42 kB): from the heap, each chunk's allocation came back as fresh zeroed pages.
+    EdrBlockInputs inputs{};
+    EdrBlockOutputs outputs{};
+    EdrBlockInputs* const in = &inputs;
+    EdrBlockOutputs* const out = &outputs;
     std::vector<double> u(kEdrBlock * k.perSample + 1); // + 1: never empty
     bool rejected[kEdrBlock] = {};
     double lo[kEdrOutputCount], hi[kEdrOutputCount];
@@ -579,44 +583,6 @@ ChunkTally runChunk(const Kernel& kernel, std::uint64_t seed, std::uint64_t chun
     return runChunkReference(kernel, seed, chunk, begin, end, sink);
 }
 
-// Writes the accepted samples' outputs compacted from `w` of each column.
-struct ColumnSink {
-    double* const* out;
-    std::size_t w;
-    [[gnu::always_inline]] void operator()(const double* v)
-    {
-        for (int j = 0; j < kEdrOutputCount; ++j)
-            out[j][w] = v[j];
-        ++w;
-    }
-    // A whole block of accepted samples, its outputs as columns. With SSE2 the stores
-    // bypass the cache (the columns, 40 MB at 10^6 samples, are read back only after
-    // every chunk is done): no read of each line before it is written, and the chain's
-    // working set stays in the cache. finish() orders them before the columns are read.
-    void block(const double (&v)[kEdrOutputCount][kEdrBlock], std::size_t n)
-    {
-        for (int j = 0; j < kEdrOutputCount; ++j) {
-            double* dst = out[j] + w;
-            std::size_t i = 0;
-#if defined(__SSE2__)
-            if (reinterpret_cast<std::uintptr_t>(dst) % 16 != 0)
-                dst[i++] = v[j][0];
-            for (; i + 2 <= n; i += 2)
-                _mm_stream_pd(dst + i, _mm_loadu_pd(v[j] + i));
-#endif
-            for (; i < n; ++i)
-                dst[i] = v[j][i];
-        }
-        w += n;
-    }
-    void finish() const
-    {
-#if defined(__SSE2__)
-        _mm_sfence();
-#endif
-    }
-};
-
 // `bins` equal bins of [lo, lo + span]: the bin of a value. Signed conversion: one
 // instruction, where double -> size_t needs a branch. The position is clamped to [0, last]
 // before the conversion: an infinite span (extreme inputs) makes it NaN or infinite, and
@@ -654,27 +620,6 @@ Binning fineBinning(const EdrDistribution& d, int bins, std::size_t& sub)
     return Binning(d.min, d.max - d.min, coarse * sub);
 }
 
-// The reported histogram from the fine one.
-void coarseHistogram(const std::vector<std::uint32_t>& fine, std::size_t sub, int bins,
-                     EdrDistribution& d)
-{
-    d.histogram.counts.assign(static_cast<std::size_t>(std::max(bins, 1)), 0);
-    for (std::size_t b = 0; b < fine.size(); ++b)
-        d.histogram.counts[b / sub] += fine[b];
-}
-
-// The reported histogram of a kept column and its fine one; `idx` gets each sample's sub-bin
-// (edrFineBins: vectorised, the bins of Binning bit for bit).
-void histograms(EdrBlockIsa isa, const double* x, std::size_t n, EdrDistribution& d, int bins,
-                std::vector<std::uint32_t>& fine, std::uint16_t* idx)
-{
-    std::size_t sub = 1;
-    const Binning binOf = fineBinning(d, bins, sub);
-    fine.assign(static_cast<std::size_t>(binOf.last) + 1, 0);
-    edrFineBins(isa, x, n, binOf.lo, binOf.scale, binOf.last, idx, fine.data());
-    coarseHistogram(fine, sub, bins, d);
-}
-
 // Where the samples of ranks[q] sit: their sub-bin, the samples before it, and their slice
 // of the gather buffer (ranks in one sub-bin share its slice).
 struct RankBins {
@@ -700,56 +645,9 @@ RankBins locateRanks(const std::vector<std::uint32_t>& fine,
     return rb;
 }
 
-// One pass gathers the samples of the (at most three) sub-bins into `bucket`, in sample
-// order (edrGatherBins: 16 sub-bins compared at a time).
-void gatherRankBins(EdrBlockIsa isa, const double* x, std::size_t n, const std::uint16_t* idx,
-                    const RankBins& rb, std::vector<double>& bucket)
-{
-    bucket.resize(rb.total);
-    std::size_t fill[3] = {rb.offset[0], rb.offset[1], rb.offset[2]};
-    const std::uint16_t bins[3] = {static_cast<std::uint16_t>(rb.bin[0]),
-                                   static_cast<std::uint16_t>(rb.bin[1]),
-                                   static_cast<std::uint16_t>(rb.bin[2])};
-    edrGatherBins(isa, x, n, idx, bins, fill, bucket.data());
-}
-
-// Buffers of the summary, kept by each summarising thread. The sub-bin index is allocated
-// without being zero-filled: every element is written before it is read.
-struct SummaryBuffers {
-    std::vector<std::uint32_t> fine;
-    std::vector<double> bucket;
-    std::unique_ptr<std::uint16_t[]> binIndex;
-    std::size_t binIndexSize = 0;
-};
-
 std::array<std::size_t, 3> percentileRanks(std::size_t n)
 {
     return {percentileRank(0.05, n), percentileRank(0.50, n), percentileRank(0.95, n)};
-}
-
-// The distribution of one kept output column. The percentiles are the shared rule's order
-// statistics (stats/percentile.h) found without sorting: a fine histogram (up to 128
-// sub-bins per reported bin) finds the sub-bin that holds each rank, and nth_element runs
-// only on the few samples of that sub-bin. `d` holds the best estimate and the column's
-// extremes, gathered while sampling.
-void summarise(EdrBlockIsa isa, const double* x, std::size_t n, int bins, SummaryBuffers& buf,
-               EdrDistribution& d)
-{
-    if (buf.binIndexSize < n) {
-        buf.binIndex.reset(new std::uint16_t[n]);
-        buf.binIndexSize = n;
-    }
-    histograms(isa, x, n, d, bins, buf.fine, buf.binIndex.get());
-    const std::array<std::size_t, 3> ranks = percentileRanks(n);
-    const RankBins rb = locateRanks(buf.fine, ranks);
-    gatherRankBins(isa, x, n, buf.binIndex.get(), rb, buf.bucket);
-    std::array<double*, 3> targets = {&d.p05, &d.p50, &d.p95};
-    for (int q = 0; q < 3; ++q) {
-        double* first = buf.bucket.data() + rb.offset[q];
-        double* k = first + (ranks[q] - rb.before[q]);
-        std::nth_element(first, k, first + buf.fine[rb.bin[q]]);
-        *targets[q] = *k;
-    }
 }
 
 std::size_t checkedSamples(std::size_t n)
@@ -768,15 +666,16 @@ unsigned threadCount(unsigned requested, std::size_t chunks)
         std::clamp<std::size_t>(threads ? threads : 1, 1, chunks ? chunks : 1));
 }
 
-// One pass over the samples: every chunk on `threads` threads, `work(thread, chunk, begin,
-// end)`; progress is reported as done0 + share * (fraction of this pass). False when the
-// progress callback cancelled.
+// One pass over the samples: every chunk from `first` on, on `threads` threads,
+// `work(thread, chunk, begin, end)`; progress is reported as done0 + share * (fraction of
+// this pass). False when the progress callback cancelled.
 template <class Work>
 bool sweep(std::size_t n, unsigned threads, const EdrMonteCarloSettings& s, double done0,
-           double share, Work&& work)
+           double share, Work&& work, std::size_t first = 0)
 {
     const std::size_t chunks = (n + EdrMonteCarlo::kChunk - 1) / EdrMonteCarlo::kChunk;
-    std::atomic<std::size_t> next{0}, done{0};
+    const std::size_t total = n - std::min(n, first * EdrMonteCarlo::kChunk);
+    std::atomic<std::size_t> next{first}, done{0};
     std::atomic<bool> cancel{false};
     const auto worker = [&](unsigned thread) {
         for (;;) {
@@ -787,7 +686,7 @@ bool sweep(std::size_t n, unsigned threads, const EdrMonteCarloSettings& s, doub
             const std::size_t end = std::min(n, begin + EdrMonteCarlo::kChunk);
             work(thread, chunk, begin, end);
             const std::size_t d = done.fetch_add(end - begin) + (end - begin);
-            const double f = std::min(1.0, done0 + share * static_cast<double>(d) / double(n));
+            const double f = std::min(1.0, done0 + share * static_cast<double>(d) / double(total));
             if (s.progress && !s.progress(f))
                 cancel = true;
         }
@@ -817,19 +716,6 @@ addTallies(EdrMonteCarloResult& result, const std::vector<ChunkTally>& tallies)
     return range;
 }
 
-// Moves the chunks' accepted samples together in chunk order (independent of the threads).
-void compact(const std::vector<ChunkTally>& tallies, double* const* out)
-{
-    std::size_t total = 0;
-    for (std::size_t k = 0; k < tallies.size(); ++k) {
-        const std::size_t begin = k * EdrMonteCarlo::kChunk, accepted = tallies[k].accepted;
-        if (begin != total)
-            for (int j = 0; j < kEdrOutputCount; ++j)
-                std::copy(out[j] + begin, out[j] + begin + accepted, out[j] + total);
-        total += accepted;
-    }
-}
-
 // Each output's best estimate and extremes, before its histogram and percentiles.
 void startDistributions(EdrMonteCarloResult& result, int own,
                         const std::array<std::pair<double, double>, kEdrOutputCount>& range)
@@ -845,25 +731,6 @@ void startDistributions(EdrMonteCarloResult& result, int own,
         d.min = d.histogram.lo = range[j].first;
         d.max = d.histogram.hi = range[j].second;
     }
-}
-
-// Summarises every kept output column, one column per thread: the percentile searches
-// dominate.
-void summariseAll(EdrMonteCarloResult& result, EdrBlockIsa isa, int bins, unsigned threads,
-                  double* const* out)
-{
-    if (result.accepted == 0)
-        return;
-    std::atomic<int> nextOutput{0};
-    const auto summariser = [&]() {
-        SummaryBuffers buf;
-        for (int j; (j = nextOutput.fetch_add(1)) < kEdrOutputCount;)
-            summarise(isa, out[j], result.accepted, bins, buf, result.outputs[j]);
-    };
-    std::vector<std::jthread> pool;
-    for (unsigned t = 1; t < std::min<unsigned>(threads, kEdrOutputCount); ++t)
-        pool.emplace_back(summariser);
-    summariser();
 }
 
 // ---- Above the in-memory limit: the same summary from samples drawn again ----------------
@@ -911,14 +778,11 @@ struct SearchScratch {
     double lo = kHuge, hi = -kHuge;
 };
 
-// The bins of the first pass: chunk 0's extremes (drawn once more beforehand, 1/64 of the
-// samples at 2^20) widened by their spread on each side, 65535 bins. Samples outside fall
-// into the end bins; a search that lands there divides them further.
-std::array<Binning, kEdrOutputCount> pilotBinning(const Kernel& kernel,
-                                                  const EdrMonteCarloSettings& s, std::size_t n)
+// The provisional bins: chunk 0's extremes widened by their spread on each side, 65535
+// bins. Samples outside fall into the end bins; a search that lands there divides them
+// further (or, with kept columns, bins their samples one by one).
+std::array<Binning, kEdrOutputCount> pilotFromChunk(const ChunkTally& t)
 {
-    auto none = [](const double*) {};
-    const ChunkTally t = runChunk(kernel, s.seed, 0, 0, std::min(n, EdrMonteCarlo::kChunk), none);
     std::array<Binning, kEdrOutputCount> binning;
     for (int j = 0; j < kEdrOutputCount; ++j) {
         const bool any = t.lo[j] <= t.hi[j]; // chunk 0 accepted a sample
@@ -926,6 +790,15 @@ std::array<Binning, kEdrOutputCount> pilotBinning(const Kernel& kernel,
         binning[j] = Binning(lo - w, 3.0 * w, kPilotBins);
     }
     return binning;
+}
+
+// The bins of the first re-drawn pass: from chunk 0, drawn once more beforehand (1/64 of
+// the samples at 2^20).
+std::array<Binning, kEdrOutputCount> pilotBinning(const Kernel& kernel,
+                                                  const EdrMonteCarloSettings& s, std::size_t n)
+{
+    auto none = [](const double*) {};
+    return pilotFromChunk(runChunk(kernel, s.seed, 0, 0, std::min(n, EdrMonteCarlo::kChunk), none));
 }
 
 // Pass 1: the counts, the extremes, and the histograms on the pilot's bins, added up over
@@ -1157,6 +1030,345 @@ void redrawnRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned t
         !searchPasses(kernel, s, threads, result.samples, searches, histograms, result.passes);
 }
 
+// ---- Kept in memory: the summary from columns binned while sampling ----------------------
+//
+// Up to keepLimit samples a run keeps, of each accepted sample, dv_cg_x, dv_cg_y and the
+// closing speed (|dv_cg| and the PDOF follow from the first two by the chain's own
+// operations, so they are not stored), and each output's bin among the provisional bins
+// of pilotFromChunk (16 bits). Chunk 0 is drawn first and sets them; every block is binned
+// while its outputs are still in the cache, into each thread's counts, so the columns are
+// written once and never read whole again:
+// - the counts, added up, say which provisional bin holds each percentile's rank; its
+//   samples are gathered and the order statistic selected among them (nth_element);
+// - the reported histogram is over [min, max], known only at the end. Binning is
+//   monotonic, so a provisional bin whose values all fall inside one reported bin adds its
+//   count to that bin; only the samples of the few provisional bins that straddle an edge
+//   of a reported bin (about one per edge) are binned one by one from their values.
+// One scan of the 16-bit bins finds the samples of both kinds. The counts and percentiles
+// are those of binning and sorting every value.
+
+constexpr int kKeptColumns = 3;
+constexpr int kKeptColumnOf[kEdrOutputCount] = {0, 1, -1, -1, 2}; // -1: derived
+
+// With SSE2 the stores bypass the cache: the columns are read back only in a few places,
+// after every chunk is done; finish() orders them before that.
+template <class T> void streamCopy(T* __restrict dst, const T* __restrict src, std::size_t n)
+{
+    std::size_t i = 0;
+#if defined(__SSE2__)
+    constexpr std::size_t kStep = 16 / sizeof(T);
+    for (; i < n && reinterpret_cast<std::uintptr_t>(dst + i) % 16 != 0; ++i)
+        dst[i] = src[i];
+    for (; i + kStep <= n; i += kStep)
+        _mm_stream_si128(reinterpret_cast<__m128i*>(dst + i),
+                         _mm_loadu_si128(reinterpret_cast<const __m128i*>(src + i)));
+#endif
+    for (; i < n; ++i)
+        dst[i] = src[i];
+}
+
+// Chunk 0's accepted outputs, kept until the provisional bins are known.
+struct BufferSink {
+    std::vector<double>& v;
+    void operator()(const double* x) { v.insert(v.end(), x, x + kEdrOutputCount); }
+};
+
+// Writes each accepted sample's kept columns and provisional bins from `w` on, and counts
+// the bins in this thread's counts.
+struct KeptSink {
+    double* const* values;        // kKeptColumns
+    std::uint16_t* const* bins;   // kEdrOutputCount
+    std::uint32_t* const* counts; // kEdrOutputCount, this thread's
+    const Binning* pilot;         // kEdrOutputCount
+    EdrBlockIsa isa;
+    std::size_t w;
+    [[gnu::always_inline]] void operator()(const double* v)
+    {
+        for (int j = 0; j < kEdrOutputCount; ++j) {
+            if (kKeptColumnOf[j] >= 0)
+                values[kKeptColumnOf[j]][w] = v[j];
+            const std::size_t b = pilot[j](v[j]);
+            bins[j][w] = static_cast<std::uint16_t>(b);
+            ++counts[j][b];
+        }
+        ++w;
+    }
+    // A whole block of accepted samples (edrFineBins: vectorised, Binning's bins bit for bit).
+    void block(const double (&v)[kEdrOutputCount][kEdrBlock], std::size_t n)
+    {
+        alignas(64) std::uint16_t idx[kEdrBlock];
+        for (int j = 0; j < kEdrOutputCount; ++j) {
+            if (kKeptColumnOf[j] >= 0)
+                streamCopy(values[kKeptColumnOf[j]] + w, v[j], n);
+            const Binning& p = pilot[j];
+            edrFineBins(isa, v[j], n, p.lo, p.scale, p.last, idx, counts[j]);
+            streamCopy(bins[j] + w, idx, n);
+        }
+        w += n;
+    }
+    void finish() const
+    {
+#if defined(__SSE2__)
+        _mm_sfence();
+#endif
+    }
+};
+
+// |dv_cg| and the PDOF of kept sample i, by the chain's own operations (sampleChain,
+// Kernel::outputs, and chainLane in montecarlobatch.cpp), so the same bits.
+struct DerivedOutputs {
+    const double* dvx;
+    const double* dvy;
+    double bestUx, bestUy, pdofOrigin;
+    [[gnu::always_inline]] double operator()(int j, std::size_t i) const
+    {
+        const double x = dvx[i], y = dvy[i];
+        if (j == int(EdrOutput::DvCg))
+            return std::sqrt(x * x + y * y);
+        return pdofOrigin + atan2Near(bestUx * y - bestUy * x, bestUx * x + bestUy * y);
+    }
+};
+
+// Runs f(t) for t in [0, threads), t = 0 on this thread.
+template <class F> void onThreads(unsigned threads, F&& f)
+{
+    std::vector<std::jthread> pool;
+    for (unsigned t = 1; t < threads; ++t)
+        pool.emplace_back([&f, t] { f(t); });
+    f(0);
+}
+
+} // namespace
+
+// What a run keeps between runs: the columns (allocated once, not zero-filled: every element
+// read was written) and each thread's counts.
+struct EdrMonteCarlo::Scratch {
+    std::array<std::unique_ptr<double[], FreeColumn>, kKeptColumns> values;
+    std::array<std::unique_ptr<std::uint16_t[], FreeColumn>, kEdrOutputCount> bins;
+    std::size_t capacity = 0;
+    std::vector<std::vector<std::uint32_t>> counts; // [thread * outputs + output][bin]
+    std::vector<std::uint8_t> flags;                // [output * bins + bin]
+    std::vector<double> first;                      // chunk 0's outputs
+    std::size_t kept = 0;                           // accepted samples of the last run
+    double bestUx = 1.0, bestUy = 0.0, pdofOrigin = 0.0;
+};
+
+namespace {
+
+// A provisional bin's fate in the summary's scan: bit 0 set when its samples are binned one
+// by one; bit 1 + s when it holds a percentile's rank and its samples go to bucket s.
+constexpr std::uint8_t kStraddles = 1;
+
+// The bounds of the values a provisional bin can hold, within [lo, hi] (the column's
+// extremes): b <= (v - l) scale < b + 1 with two roundings, so v lies within 3 ulps of
+// [l + b / scale, l + (b + 1) / scale]; the margin is wider by far.
+std::pair<double, double> binBounds(const Binning& p, std::size_t b, double lo, double hi)
+{
+    if (p.scale == 0.0)
+        return {lo, hi};
+    const double a = p.lo + static_cast<double>(b) / p.scale;
+    const double z = p.lo + static_cast<double>(b + 1) / p.scale;
+    const double margin = 1e-12 * (std::abs(p.lo) + std::abs(a) + std::abs(z));
+    const double l = b == 0 ? lo : std::max(lo, a - margin);
+    const double h = static_cast<double>(b) == p.last ? hi : std::min(hi, z + margin);
+    return {l, h};
+}
+
+// The summary of the kept columns (see above). `counts` are each thread's provisional
+// counts; `d` of each output holds its best estimate and extremes.
+void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
+                   const std::array<Binning, kEdrOutputCount>& pilot, int bins, unsigned threads,
+                   unsigned countThreads)
+{
+    const std::size_t n = result.accepted;
+    if (n == 0)
+        return;
+    const std::array<std::size_t, 3> ranks = percentileRanks(n);
+    std::array<Binning, kEdrOutputCount> fine;
+    std::array<std::size_t, kEdrOutputCount> sub{};
+    std::array<RankBins, kEdrOutputCount> rb;
+    std::array<std::array<int, 3>, kEdrOutputCount> slot{};
+    const std::size_t coarse = static_cast<std::size_t>(std::max(bins, 1));
+    sc.flags.assign(kEdrOutputCount * kPilotBins, 0);
+    for (int j = 0; j < kEdrOutputCount; ++j) {
+        std::vector<std::uint32_t>& total = sc.counts[static_cast<std::size_t>(j)];
+        for (unsigned t = 1; t < countThreads; ++t) {
+            const std::vector<std::uint32_t>& c = sc.counts[t * kEdrOutputCount + j];
+            for (std::size_t b = 0; b < kPilotBins; ++b)
+                total[b] += c[b];
+        }
+        EdrDistribution& d = result.outputs[j];
+        fine[j] = fineBinning(d, bins, sub[j]);
+        d.histogram.counts.assign(coarse, 0);
+        std::uint8_t* flags = sc.flags.data() + j * kPilotBins;
+        for (std::size_t b = 0; b < kPilotBins; ++b) {
+            if (total[b] == 0)
+                continue;
+            const auto [l, h] = binBounds(pilot[j], b, d.min, d.max);
+            const std::size_t cl = fine[j](l) / sub[j], ch = fine[j](h) / sub[j];
+            if (cl == ch)
+                d.histogram.counts[cl] += total[b];
+            else
+                flags[b] = kStraddles;
+        }
+        rb[j] = locateRanks(total, ranks);
+        for (int q = 0, s = -1; q < 3; ++q) {
+            s += q == 0 || rb[j].bin[q] != rb[j].bin[q - 1] ? 1 : 0;
+            slot[j][q] = s;
+            flags[rb[j].bin[q]] |= static_cast<std::uint8_t>(2u << s);
+        }
+    }
+    // The scan, the samples split between the threads.
+    const unsigned parts = std::clamp<unsigned>(
+        static_cast<unsigned>(std::min<std::size_t>(threads, n / 65536)), 1, threads);
+    struct Found {
+        std::vector<std::uint64_t> counts;
+        std::vector<double> bucket[3];
+    };
+    std::vector<Found> found(parts * kEdrOutputCount);
+    const DerivedOutputs derived{sc.values[0].get(), sc.values[1].get(), sc.bestUx, sc.bestUy,
+                                 sc.pdofOrigin};
+    onThreads(parts, [&](unsigned t) {
+        const std::size_t begin = n * t / parts, end = n * (t + 1) / parts;
+        for (int j = 0; j < kEdrOutputCount; ++j) {
+            Found& f = found[t * kEdrOutputCount + j];
+            f.counts.assign(coarse, 0);
+            const std::uint8_t* flags = sc.flags.data() + j * kPilotBins;
+            const std::uint16_t* idx = sc.bins[j].get();
+            const double* x = kKeptColumnOf[j] >= 0 ? sc.values[kKeptColumnOf[j]].get() : nullptr;
+            const auto take = [&](std::size_t i) {
+                const std::uint8_t g = flags[idx[i]];
+                if (g == 0)
+                    return;
+                const double v = x ? x[i] : derived(j, i);
+                if (g & kStraddles)
+                    ++f.counts[fine[j](v) / sub[j]];
+                if (g >> 1)
+                    f.bucket[std::countr_zero(static_cast<unsigned>(g >> 1))].push_back(v);
+            };
+            // Eight flags tested with one branch: 0.2 % of the samples are taken (IPTM
+            // recorder A), and a branch per sample cost three times as much.
+            std::size_t i = begin;
+            for (; i + 8 <= end; i += 8) {
+                const unsigned any = flags[idx[i]] | flags[idx[i + 1]] | flags[idx[i + 2]] |
+                                     flags[idx[i + 3]] | flags[idx[i + 4]] | flags[idx[i + 5]] |
+                                     flags[idx[i + 6]] | flags[idx[i + 7]];
+                if (any)
+                    for (std::size_t k = i; k < i + 8; ++k)
+                        take(k);
+            }
+            for (; i < end; ++i)
+                take(i);
+        }
+    });
+    std::vector<double> all;
+    for (int j = 0; j < kEdrOutputCount; ++j) {
+        EdrDistribution& d = result.outputs[j];
+        for (unsigned t = 0; t < parts; ++t)
+            for (std::size_t b = 0; b < coarse; ++b)
+                d.histogram.counts[b] += found[t * kEdrOutputCount + j].counts[b];
+        double* targets[3] = {&d.p05, &d.p50, &d.p95};
+        for (int q = 0; q < 3; ++q) {
+            all.clear();
+            for (unsigned t = 0; t < parts; ++t) {
+                const std::vector<double>& b = found[t * kEdrOutputCount + j].bucket[slot[j][q]];
+                all.insert(all.end(), b.begin(), b.end());
+            }
+            const std::size_t k = ranks[q] - rb[j].before[q];
+            if (all.size() != sc.counts[static_cast<std::size_t>(j)][rb[j].bin[q]] || k >= all.size())
+                throw std::logic_error("EDR Monte Carlo: a kept bin lost samples");
+            std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k), all.end());
+            *targets[q] = all[k];
+        }
+    }
+}
+
+// Moves the chunks' accepted samples together in chunk order (independent of the threads).
+template <class T>
+void compact(const std::vector<ChunkTally>& tallies, T* column)
+{
+    std::size_t total = 0;
+    for (std::size_t k = 0; k < tallies.size(); ++k) {
+        const std::size_t begin = k * EdrMonteCarlo::kChunk, accepted = tallies[k].accepted;
+        if (begin != total)
+            std::copy(column + begin, column + begin + accepted, column + total);
+        total += accepted;
+    }
+}
+
+// The run with kept columns.
+void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned threads,
+             EdrMonteCarlo::Scratch& sc, EdrMonteCarloResult& result)
+{
+    const std::size_t n = result.samples;
+    const std::size_t chunks = (n + EdrMonteCarlo::kChunk - 1) / EdrMonteCarlo::kChunk;
+    if (sc.capacity < n) {
+        for (auto& col : sc.values) {
+            col.reset();
+            col.reset(allocateColumn(n));
+        }
+        for (auto& col : sc.bins) {
+            col.reset();
+            col.reset(static_cast<std::uint16_t*>(static_cast<void*>(
+                allocateColumn((n * sizeof(std::uint16_t) + sizeof(double) - 1) / sizeof(double)))));
+        }
+        sc.capacity = n;
+    }
+    sc.counts.resize(threads * kEdrOutputCount);
+    for (auto& c : sc.counts)
+        c.assign(kPilotBins, 0);
+    sc.bestUx = kernel.bestU.x;
+    sc.bestUy = kernel.bestU.y;
+    sc.pdofOrigin = kernel.pdofOrigin;
+    double* values[kKeptColumns];
+    for (int c = 0; c < kKeptColumns; ++c)
+        values[c] = sc.values[c].get();
+    std::uint16_t* binCols[kEdrOutputCount];
+    for (int j = 0; j < kEdrOutputCount; ++j)
+        binCols[j] = sc.bins[j].get();
+    const auto countsOf = [&](unsigned t) {
+        std::array<std::uint32_t*, kEdrOutputCount> c;
+        for (int j = 0; j < kEdrOutputCount; ++j)
+            c[j] = sc.counts[t * kEdrOutputCount + j].data();
+        return c;
+    };
+    std::vector<ChunkTally> tallies(chunks);
+    std::array<Binning, kEdrOutputCount> pilot{};
+    if (n > 0) {
+        // Chunk 0 first: its extremes set the provisional bins.
+        sc.first.clear();
+        BufferSink buffer{sc.first};
+        const std::size_t end0 = std::min(n, EdrMonteCarlo::kChunk);
+        tallies[0] = runChunk(kernel, s.seed, 0, 0, end0, buffer);
+        pilot = pilotFromChunk(tallies[0]);
+        const auto c0 = countsOf(0);
+        KeptSink sink{values, binCols, c0.data(), pilot.data(), kernel.isa, 0};
+        for (std::size_t i = 0; i < sc.first.size(); i += kEdrOutputCount)
+            sink(sc.first.data() + i);
+        const double done0 = static_cast<double>(end0) / static_cast<double>(n);
+        result.cancelled = s.progress && !s.progress(done0);
+        if (!result.cancelled && chunks > 1)
+            result.cancelled = !sweep(
+                n, threads, s, done0, 1.0 - done0,
+                [&](unsigned t, std::size_t chunk, std::size_t b, std::size_t e) {
+                    const auto c = countsOf(t);
+                    KeptSink ks{values, binCols, c.data(), pilot.data(), kernel.isa, b};
+                    tallies[chunk] = runChunk(kernel, s.seed, chunk, b, e, ks);
+                    ks.finish();
+                },
+                1);
+    }
+    const auto range = addTallies(result, tallies);
+    for (double* col : values)
+        compact(tallies, col);
+    for (std::uint16_t* col : binCols)
+        compact(tallies, col);
+    startDistributions(result, kernel.own, range);
+    if (!result.cancelled)
+        summariseKept(result, sc, pilot, s.bins, threads, threads);
+    sc.kept = result.cancelled ? 0 : result.accepted;
+}
+
 } // namespace
 
 const char* edrOutputKey(EdrOutput o)
@@ -1198,9 +1410,14 @@ EdrChainInput bestChainInput(const EdrMonteCarloInput& in)
     return c;
 }
 
-void EdrMonteCarlo::FreeColumn::operator()(double* p) const noexcept
+void EdrMonteCarlo::FreeColumn::operator()(void* p) const noexcept
 {
     std::free(p);
+}
+
+void EdrMonteCarlo::FreeScratch::operator()(Scratch* p) const noexcept
+{
+    delete p;
 }
 
 EdrMonteCarloResult EdrMonteCarlo::run(const EdrMonteCarloInput& in,
@@ -1212,44 +1429,36 @@ EdrMonteCarloResult EdrMonteCarlo::run(const EdrMonteCarloInput& in,
     result.bestStatus = solveEdrChain(bestChainInput(in), result.bestChain);
     const Kernel kernel(in, result, settings.loop);
     result.blocked = kernel.blocked;
-    m_kept = 0;
+    if (m_scratch)
+        m_scratch->kept = 0;
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     const unsigned threads = threadCount(settings.threads, chunks);
     if (n > settings.keepLimit) {
         redrawnRun(kernel, settings, threads, result);
         return result;
     }
-    // Allocated once, not zero-filled (every element read was written), reused by later runs.
-    if (m_capacity < n) {
-        for (auto& col : m_out) {
-            col.reset();
-            col.reset(allocateColumn(n));
-        }
-        m_capacity = n;
-    }
-    double* out[kEdrOutputCount];
-    for (int j = 0; j < kEdrOutputCount; ++j)
-        out[j] = m_out[j].get();
-    std::vector<ChunkTally> tallies(chunks);
-    result.cancelled = !sweep(n, threads, settings, 0.0, 1.0,
-                              [&](unsigned, std::size_t chunk, std::size_t b, std::size_t e) {
-                                  ColumnSink sink{out, b};
-                                  tallies[chunk] =
-                                      runChunk(kernel, settings.seed, chunk, b, e, sink);
-                                  sink.finish();
-                              });
-    const auto range = addTallies(result, tallies);
-    compact(tallies, out);
-    startDistributions(result, kernel.own, range);
-    summariseAll(result, kernel.isa, settings.bins, threads, out);
-    m_kept = result.cancelled ? 0 : result.accepted;
+    if (!m_scratch)
+        m_scratch.reset(new Scratch);
+    keptRun(kernel, settings, threads, *m_scratch, result);
     return result;
 }
 
 std::vector<double> EdrMonteCarlo::keptSamples(EdrOutput o) const
 {
-    const double* x = m_kept ? m_out[int(o)].get() : nullptr;
-    return x ? std::vector<double>(x, x + m_kept) : std::vector<double>();
+    const Scratch* sc = m_scratch.get();
+    if (!sc || sc->kept == 0)
+        return {};
+    const int j = int(o);
+    if (kKeptColumnOf[j] >= 0) {
+        const double* x = sc->values[kKeptColumnOf[j]].get();
+        return std::vector<double>(x, x + sc->kept);
+    }
+    const DerivedOutputs derived{sc->values[0].get(), sc->values[1].get(), sc->bestUx, sc->bestUy,
+                                 sc->pdofOrigin};
+    std::vector<double> v(sc->kept);
+    for (std::size_t i = 0; i < sc->kept; ++i)
+        v[i] = derived(j, i);
+    return v;
 }
 
 } // namespace trajecta::core

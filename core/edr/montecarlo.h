@@ -69,10 +69,11 @@ struct EdrMonteCarloInput {
 
 // kEdrMaxSamples, the most samples a run draws, is in the rule table (edr/rules.h).
 
-/// Up to this many samples a run keeps the accepted samples' outputs in memory (40 bytes a
-/// sample: 42 MB here). Above it, memory stays bounded: nothing per sample is kept, and
-/// the same summary (histograms, and the percentiles as the same exact order statistics)
-/// is taken from the samples drawn again, chunk by chunk, in two or more passes
+/// Up to this many samples a run keeps the accepted samples in memory: dv_cg_x, dv_cg_y,
+/// the closing speed and each output's provisional bin (34 bytes a sample: 36 MB here;
+/// montecarlo.cpp, "Kept in memory"). Above it, memory stays bounded: nothing per sample
+/// is kept, and the same summary (histograms, and the percentiles as the same exact order
+/// statistics) is taken from the samples drawn again, chunk by chunk, in two or more passes
 /// (montecarlo.cpp, "Above the in-memory limit").
 inline constexpr std::size_t kEdrKeepLimit = std::size_t(1) << 20;
 /// Above the in-memory limit, a percentile's samples are gathered once the histogram bin
@@ -159,13 +160,17 @@ public:
     /// it kept them in memory (at most keepLimit samples); empty otherwise.
     std::vector<double> keptSamples(EdrOutput o) const;
 
+    /// The columns and counts kept between runs (montecarlo.cpp).
+    struct Scratch;
+
 private:
     struct FreeColumn {
-        void operator()(double* p) const noexcept;
+        void operator()(void* p) const noexcept;
     };
-    std::array<std::unique_ptr<double[], FreeColumn>, kEdrOutputCount> m_out;
-    std::size_t m_capacity = 0;
-    std::size_t m_kept = 0; ///< accepted samples of the last run in m_out
+    struct FreeScratch {
+        void operator()(Scratch* p) const noexcept;
+    };
+    std::unique_ptr<Scratch, FreeScratch> m_scratch;
 };
 
 /// The chain input at the best estimates of a Monte Carlo input.
