@@ -736,6 +736,21 @@
     </message>
 </context>
 <context>
+    <name>ExerciseLevel</name>
+    <message>
+        <source>introductory</source>
+        <translation>Einstieg</translation>
+    </message>
+    <message>
+        <source>intermediate</source>
+        <translation>Fortgeschritten</translation>
+    </message>
+    <message>
+        <source>advanced</source>
+        <translation>Experte</translation>
+    </message>
+</context>
+<context>
     <name>ExerciseTopic</name>
     <message>
         <source>Impact speed from throw distance</source>
@@ -5503,22 +5518,7 @@ Der Impulssatz ergibt ein Fahrzeug-Delta-V von %1; mit dem aufgezeichneten Delta
 <context>
     <name>trajecta::ui::TrainingGallery</name>
     <message>
-        <location filename="../ui/training/traininggallery.cpp" line="-88"/>
-        <source>introductory</source>
-        <translation>Einstieg</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>intermediate</source>
-        <translation>Fortgeschritten</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>advanced</source>
-        <translation>Experte</translation>
-    </message>
-    <message>
-        <location line="+31"/>
+        <location filename="../ui/training/traininggallery.cpp" line="-54"/>
         <location line="+67"/>
         <location line="+5"/>
         <location line="+5"/>
@@ -5762,18 +5762,6 @@ Der Impulssatz ergibt ein Fahrzeug-Delta-V von %1; mit dem aufgezeichneten Delta
     <message>
         <source>Topic:</source>
         <translation>Thema:</translation>
-    </message>
-    <message>
-        <source>introductory</source>
-        <translation>Einstieg</translation>
-    </message>
-    <message>
-        <source>intermediate</source>
-        <translation>Fortgeschritten</translation>
-    </message>
-    <message>
-        <source>advanced</source>
-        <translation>Experte</translation>
     </message>
     <message>
         <source>Level:</source>

@@ -736,6 +736,21 @@
     </message>
 </context>
 <context>
+    <name>ExerciseLevel</name>
+    <message>
+        <source>introductory</source>
+        <translation>inicial</translation>
+    </message>
+    <message>
+        <source>intermediate</source>
+        <translation>intermedio</translation>
+    </message>
+    <message>
+        <source>advanced</source>
+        <translation>avanzado</translation>
+    </message>
+</context>
+<context>
     <name>ExerciseTopic</name>
     <message>
         <source>Impact speed from throw distance</source>
@@ -5503,21 +5518,6 @@ La cantidad de movimiento da un delta-V del vehículo de %1; compárelo con el d
 <context>
     <name>trajecta::ui::TrainingGallery</name>
     <message>
-        <location filename="../ui/training/traininggallery.cpp" line="27"/>
-        <source>introductory</source>
-        <translation>inicial</translation>
-    </message>
-    <message>
-        <location filename="../ui/training/traininggallery.cpp" line="29"/>
-        <source>intermediate</source>
-        <translation>intermedio</translation>
-    </message>
-    <message>
-        <location filename="../ui/training/traininggallery.cpp" line="30"/>
-        <source>advanced</source>
-        <translation>avanzado</translation>
-    </message>
-    <message>
         <location filename="../ui/training/traininggallery.cpp" line="61"/>
         <location filename="../ui/training/traininggallery.cpp" line="128"/>
         <location filename="../ui/training/traininggallery.cpp" line="133"/>
@@ -5762,18 +5762,6 @@ La cantidad de movimiento da un delta-V del vehículo de %1; compárelo con el d
     <message>
         <source>Topic:</source>
         <translation>Tema:</translation>
-    </message>
-    <message>
-        <source>introductory</source>
-        <translation>inicial</translation>
-    </message>
-    <message>
-        <source>intermediate</source>
-        <translation>intermedio</translation>
-    </message>
-    <message>
-        <source>advanced</source>
-        <translation>avanzado</translation>
     </message>
     <message>
         <source>Level:</source>

@@ -156,7 +156,7 @@ target_link_libraries(trajecta_ui PUBLIC trajecta_ui_training)
 # app/gui/, and the core's diagnostic catalogue, whose English templates are marked with
 # TRAJECTA_TRANSLATE_NOOP (context "Diagnostic", translated by document/diagnostictext.cpp),
 # the labels of the pedestrian and EDR rule tables (context "Quantity") and the exercise
-# topics (context "ExerciseTopic").
+# topics and levels (contexts "ExerciseTopic", "ExerciseLevel").
 file(GLOB_RECURSE TRAJECTA_TRANSLATED_SOURCES CONFIGURE_DEPENDS
   "${PROJECT_SOURCE_DIR}/ui/*.cpp" "${PROJECT_SOURCE_DIR}/ui/*.h"
   "${PROJECT_SOURCE_DIR}/render/*.cpp" "${PROJECT_SOURCE_DIR}/render/*.h"

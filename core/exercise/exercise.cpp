@@ -485,6 +485,19 @@ const std::vector<std::string>& exerciseLevels()
     return levels;
 }
 
+const char* exerciseLevelLabel(std::string_view level)
+{
+    static const std::pair<const char*, const char*> labels[] = {
+        {"introductory", TRAJECTA_TRANSLATE_NOOP("ExerciseLevel", "introductory")},
+        {"intermediate", TRAJECTA_TRANSLATE_NOOP("ExerciseLevel", "intermediate")},
+        {"advanced", TRAJECTA_TRANSLATE_NOOP("ExerciseLevel", "advanced")},
+    };
+    for (const auto& [key, label] : labels)
+        if (level == key)
+            return label;
+    return nullptr;
+}
+
 void setExerciseAskDimension(const Case& c, ExerciseAsk& a)
 {
     a.style = SpeedStyle::Kinematic;

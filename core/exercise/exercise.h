@@ -37,6 +37,9 @@ const std::vector<std::string>& exerciseTopics();
 const char* exerciseTopicLabel(std::string_view topic);
 /// Levels (`exercise.level`): "introductory", "intermediate", "advanced".
 const std::vector<std::string>& exerciseLevels();
+/// A level's name for people ("introductory"), in English, marked for translation in the
+/// context "ExerciseLevel"; nullptr for a level exerciseLevels() lacks (and for none, "").
+const char* exerciseLevelLabel(std::string_view level);
 
 /// What a task asks for: one quantity of the case's analysis.
 struct ExerciseAsk {

@@ -116,6 +116,15 @@ void TestExercise::galleryCoversEveryTopic()
         QVERIFY2(labels.insert(label).second, label);
     }
     QCOMPARE(core::exerciseTopicLabel("no-such-topic"), static_cast<const char*>(nullptr));
+    // Every level has a name for people too, each its own.
+    std::set<std::string> levelLabels;
+    for (const auto& l : core::exerciseLevels()) {
+        const char* label = core::exerciseLevelLabel(l);
+        QVERIFY2(label && *label, l.c_str());
+        QVERIFY2(levelLabels.insert(label).second, label);
+    }
+    QCOMPARE(core::exerciseLevelLabel("expert"), static_cast<const char*>(nullptr));
+    QCOMPARE(core::exerciseLevelLabel(""), static_cast<const char*>(nullptr));
 }
 
 void TestExercise::galleryGradesItsOwnAnswers_data()

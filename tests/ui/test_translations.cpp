@@ -36,6 +36,7 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QPlainTextEdit>
 #include <QLayout>
 #include <QLibraryInfo>
@@ -51,6 +52,7 @@
 #include <QXmlStreamReader>
 #include <QtTest>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -220,6 +222,7 @@ private slots:
     void numbersFollowTheChosenLanguage();
     void exerciseWorkIsTranslated();
     void secretsInTextAreTranslated();
+    void exerciseLevelsAreTranslated();
     void mainWindowSpeaksTheLanguage_data();
     void mainWindowSpeaksTheLanguage();
     void languageSwitchesLive();
@@ -370,6 +373,48 @@ void TestTranslations::secretsInTextAreTranslated()
                      qPrintable(language + QStringLiteral(": ") + text));
         }
     }
+}
+
+// An exercise's level is named by the core (core::exerciseLevelLabel, context
+// "ExerciseLevel"), as its topic is: the gallery's cards and Save as Exercise's level list
+// say it in the interface's language.
+void TestTranslations::exerciseLevelsAreTranslated()
+{
+    const std::map<QString, QStringList> words{
+        {QStringLiteral("de"),
+         {QStringLiteral("Einstieg"), QStringLiteral("Fortgeschritten"), QStringLiteral("Experte")}},
+        {QStringLiteral("es"),
+         {QStringLiteral("inicial"), QStringLiteral("intermedio"), QStringLiteral("avanzado")}}};
+    const std::vector<std::string>& levels = core::exerciseLevels();
+    QCOMPARE(levels.size(), std::size_t(3));
+    const std::vector<core::Exercise> all = trajecta::ui::bundledExercises();
+    QVERIFY(!all.empty());
+    for (const auto& [language, expected] : words) {
+        installTranslators(language);
+        for (std::size_t i = 0; i < levels.size(); ++i)
+            QCOMPARE(trajecta::ui::levelText(levels[i]), expected[int(i)]);
+        // Every card of the gallery ends with its exercise's level in the language.
+        trajecta::ui::TrainingGallery gallery(all);
+        QCOMPARE(gallery.cards()->count(), int(all.size()));
+        for (int c = 0; c < gallery.cards()->count(); ++c) {
+            const std::string& level = all[std::size_t(c)].spec.level;
+            const auto at = std::find(levels.begin(), levels.end(), level);
+            QVERIFY2(at != levels.end(), level.c_str());
+            const QString card = gallery.cards()->item(c)->text();
+            QVERIFY2(card.endsWith(QStringLiteral(" - ") + expected[int(at - levels.begin())]),
+                     qPrintable(card));
+        }
+        trajecta::ui::SaveExerciseDialog dialog(core::readCaseFile(kS8.toStdString()));
+        QCOMPARE(dialog.level()->count(), int(levels.size()));
+        for (int l = 0; l < dialog.level()->count(); ++l) {
+            QCOMPARE(dialog.level()->itemText(l), expected[l]);
+            QCOMPARE(dialog.level()->itemData(l).toString(),
+                     QString::fromStdString(levels[std::size_t(l)]));
+        }
+    }
+    installTranslators(QStringLiteral("en"));
+    for (const std::string& l : levels)
+        QCOMPARE(trajecta::ui::levelText(l), QString::fromStdString(l));
 }
 
 void TestTranslations::cleanup()

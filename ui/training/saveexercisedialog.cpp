@@ -392,9 +392,8 @@ SaveExerciseDialog::SaveExerciseDialog(core::Case c, QWidget* parent)
     form->addRow(tr("Topic:"), m_topic);
     m_level = new QComboBox;
     m_level->setObjectName("level");
-    m_level->addItem(tr("introductory"), "introductory");
-    m_level->addItem(tr("intermediate"), "intermediate");
-    m_level->addItem(tr("advanced"), "advanced");
+    for (const std::string& l : core::exerciseLevels())
+        m_level->addItem(levelText(l), qs(l));
     form->addRow(tr("Level:"), m_level);
     m_hidden = new QListWidget;
     m_hidden->setObjectName("hiddenInputs");

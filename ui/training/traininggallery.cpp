@@ -28,15 +28,6 @@ namespace {
 const char* const kResourceDir = ":/exercises";
 const char* const kDockName = "trainingDock";
 
-QString levelText(const std::string& level)
-{
-    if (level == "introductory")
-        return TrainingGallery::tr("introductory");
-    if (level == "intermediate")
-        return TrainingGallery::tr("intermediate");
-    return TrainingGallery::tr("advanced");
-}
-
 } // namespace
 
 QString topicText(const std::string& topic)
@@ -44,6 +35,13 @@ QString topicText(const std::string& topic)
     const char* label = core::exerciseTopicLabel(topic);
     return label ? QCoreApplication::translate("ExerciseTopic", label)
                  : QString::fromStdString(topic);
+}
+
+QString levelText(const std::string& level)
+{
+    const char* label = core::exerciseLevelLabel(level);
+    return label ? QCoreApplication::translate("ExerciseLevel", label)
+                 : QString::fromStdString(level);
 }
 
 std::vector<core::Exercise> bundledExercises(QString* error)

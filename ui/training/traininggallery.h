@@ -34,6 +34,9 @@ std::vector<core::Exercise> bundledExercises(QString* error = nullptr);
 
 /// An exercise topic's name for people (core::exerciseTopicLabel) in the interface language.
 QString topicText(const std::string& topic);
+/// An exercise level's name for people (core::exerciseLevelLabel) in the interface language;
+/// a level the core does not know as written.
+QString levelText(const std::string& level);
 
 /// A card's picture and what it was drawn from.
 struct ExerciseThumbnail {
