@@ -36,6 +36,7 @@
 #include <QPainter>
 #include <QProcess>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QTableWidget>
 #include <QSettings>
 #include <QStandardPaths>
@@ -232,6 +233,25 @@ void TestTraining::studentModeHidesTheSecrets()
                 QVERIFY2(foundForm(joined, s.si, s.dimension).isEmpty(),
                          qPrintable(QString::fromStdString(e.spec.title + ": scene shows " +
                                                            s.what)));
+            // Export Figure writes what is on screen: the evidence, not the scene's "The
+            // model cannot be evaluated".
+            QCOMPARE(scene->shownFigure(),
+                     static_cast<const trajecta::render::Figure*>(scene->evidenceFigure()));
+            QTemporaryDir dir;
+            const QString svg = dir.filePath(QStringLiteral("scene.svg"));
+            QVERIFY2(scene->exportFigure(svg, &error), qPrintable(error));
+            QFile file(svg);
+            QVERIFY(file.open(QIODevice::ReadOnly));
+            // The SVG's texts in drawing order (a label may be drawn in pieces: "τ_", "c = 2.1 s").
+            QString drawn;
+            static const QRegularExpression text(QStringLiteral(">([^<]*)</text>"));
+            for (auto it = text.globalMatch(QString::fromUtf8(file.readAll())); it.hasNext();)
+                drawn += it.next().captured(1);
+            for (const QString& t : sceneTexts)
+                QVERIFY2(drawn.contains(t.toHtmlEscaped()),
+                         qPrintable(QString::fromStdString(e.spec.title) + ": no " + t));
+            QVERIFY2(!drawn.contains(QStringLiteral("cannot be evaluated")),
+                     qPrintable(QString::fromStdString(e.spec.title)));
         }
         // Discard without the close prompt.
         while (window.document()->undoStack()->canUndo())

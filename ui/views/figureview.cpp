@@ -49,6 +49,12 @@ void FigureView::paintEvent(QPaintEvent*)
     m_figure->paint(&p, rect());
 }
 
+const render::Figure* FigureView::shownFigure() const
+{
+    const render::Figure* other = replacementFigure();
+    return other ? other : m_figure.get();
+}
+
 bool FigureView::exportFigure(const QString& path, QString* error)
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
@@ -67,7 +73,11 @@ bool FigureView::exportFigure(const QString& path, QString* error)
             return false;
         }
     }
-    m_figure->setStyle(render::FigureStyle::print());
+    // The figure on screen, whichever it is.
+    render::Figure* figure = replacementFigure();
+    if (!figure)
+        figure = m_figure.get();
+    figure->setStyle(render::FigureStyle::print());
     const QSize px = size().expandedTo(QSize(320, 240));
     const QSizeF points = QSizeF(px) * (72.0 / logicalDpiX());
     bool ok = true;
@@ -80,7 +90,7 @@ bool FigureView::exportFigure(const QString& path, QString* error)
         image.fill(Qt::white);
         {
             QPainter p(&image);
-            m_figure->paint(&p, QRectF(QPointF(), QSizeF(image.size())));
+            figure->paint(&p, QRectF(QPointF(), QSizeF(image.size())));
         }
         ok = image.save(path, "PNG");
     } else if (suffix == QLatin1String("svg")) {
@@ -93,7 +103,7 @@ bool FigureView::exportFigure(const QString& path, QString* error)
         QPainter p;
         ok = p.begin(&svg);
         if (ok)
-            m_figure->paint(&p, QRectF(QPointF(), QSizeF(px)));
+            figure->paint(&p, QRectF(QPointF(), QSizeF(px)));
     } else {
         QPdfWriter pdf(path);
         pdf.setPageSize(QPageSize(points, QPageSize::Point));
@@ -103,9 +113,9 @@ bool FigureView::exportFigure(const QString& path, QString* error)
         QPainter p;
         ok = p.begin(&pdf);
         if (ok)
-            m_figure->paint(&p, QRectF(0, 0, pdf.width(), pdf.height()));
+            figure->paint(&p, QRectF(0, 0, pdf.width(), pdf.height()));
     }
-    m_figure->setStyle(render::FigureStyle::screen(palette(), font()));
+    figure->setStyle(render::FigureStyle::screen(palette(), font()));
     update();
     if (!ok && error)
         *error = tr("Could not write the figure to %1.").arg(path);

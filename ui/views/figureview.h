@@ -27,10 +27,14 @@ public:
     /// views, so that tests and the benchmark can watch its paint events.
     QWidget* viewport() { return this; }
     const render::Figure* figure() const { return m_figure.get(); }
+    /// The figure the view paints now: figure(), unless a view shows another in its place
+    /// (the scene's measured evidence in student mode). exportFigure() writes this one.
+    const render::Figure* shownFigure() const;
     QSize sizeHint() const override { return QSize(640, 400); }
-    /// Writes the figure as a PNG, SVG or PDF file (by the suffix of `path`), drawn by the
-    /// figure layer in its print style (paper colours whatever the desktop theme) at this
-    /// view's size and zoom. False, with the reason, when the file cannot be written.
+    /// Writes the figure on screen (shownFigure()) as a PNG, SVG or PDF file (by the suffix
+    /// of `path`), drawn by the figure layer in its print style (paper colours whatever the
+    /// desktop theme) at this view's size and zoom. False, with the reason, when the file
+    /// cannot be written.
     bool exportFigure(const QString& path, QString* error = nullptr);
     /// Asks for a file name and exports (the view's context menu).
     void exportFigureInteractively();
@@ -50,6 +54,9 @@ protected:
     /// Lays the figure out for the widget's current size (before a mapping is used).
     void layoutFigure();
     render::Figure* mutableFigure() { return m_figure.get(); }
+    /// The figure painted in place of figure() now, or nullptr for figure() itself (a view
+    /// that paints another figure overrides this, so that an export writes what is seen).
+    virtual render::Figure* replacementFigure() const { return nullptr; }
 
 private:
     std::unique_ptr<render::Figure> m_figure;

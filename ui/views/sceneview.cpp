@@ -146,6 +146,11 @@ void SceneView::paintEvent(QPaintEvent* e)
     m_evidence->paint(&p, rect());
 }
 
+render::Figure* SceneView::replacementFigure() const
+{
+    return m_showEvidence ? m_evidence.get() : nullptr;
+}
+
 void SceneView::changeEvent(QEvent* e)
 {
     if (e->type() == QEvent::PaletteChange || e->type() == QEvent::FontChange ||

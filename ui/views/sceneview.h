@@ -52,6 +52,8 @@ protected:
     void mouseReleaseEvent(QMouseEvent* e) override;
     void paintEvent(QPaintEvent* e) override;
     void changeEvent(QEvent* e) override;
+    /// The measured evidence while it is shown.
+    render::Figure* replacementFigure() const override;
 
 private:
     void refresh() override;
