@@ -31,13 +31,12 @@ std::vector<Secret> secretsOf(const Exercise& e)
             const auto it = e.c.pedestrian->inputs.find(name);
             const PedestrianInputInfo* info = findPedestrianInput(name);
             if (it != e.c.pedestrian->inputs.end() && info)
-                out.push_back({ExerciseSecretKind::HiddenInput, name, it->second.si(),
-                               info->dimension});
+                out.push_back(
+                    {ExerciseSecretKind::HiddenInput, name, it->second.si(), info->dimension});
         }
     for (const ExerciseTask& t : e.spec.tasks)
         if (t.truth)
-            out.push_back(
-                {ExerciseSecretKind::Truth, t.id, t.truth->value.si, t.ask.dimension});
+            out.push_back({ExerciseSecretKind::Truth, t.id, t.truth->value.si, t.ask.dimension});
     if (e.c.edr) {
         const EdrKnownValues& k = e.c.edr->known;
         const std::pair<const std::optional<Quantity>*, const char*> known[] = {
@@ -213,7 +212,8 @@ std::vector<ExerciseLeak> exerciseSecretsInText(const Exercise& e)
     for (std::size_t t = 0; t < e.spec.tasks.size(); ++t) {
         const ExerciseTask& task = e.spec.tasks[t];
         const std::string at = "/exercise/tasks/" + std::to_string(t);
-        fields.push_back({ExerciseTextField::Question, task.id, 0, at + "/question", &task.question});
+        fields.push_back(
+            {ExerciseTextField::Question, task.id, 0, at + "/question", &task.question});
         for (std::size_t h = 0; h < task.hints.size(); ++h)
             fields.push_back({ExerciseTextField::Hint, task.id, h + 1,
                               at + "/hints/" + std::to_string(h), &task.hints[h]});

@@ -646,8 +646,7 @@ void TestExercise::secretsInTheTextAreFound()
         codes.insert(l.note.code);
         QCOMPARE(l.note.severity, core::Severity::Warning);
         QVERIFY(l.note.arg("printed") && l.note.arg("printed")->text == l.printed);
-        const std::string english =
-            core::diagnosticEnglish(l.note, core::UnitSystem::Imperial);
+        const std::string english = core::diagnosticEnglish(l.note, core::UnitSystem::Imperial);
         QVERIFY2(std::string_view(core::diagnosticTemplate(l.note.code)) != l.note.code,
                  l.note.code.c_str()); // in the catalogue
         QVERIFY2(english.find('{') == std::string::npos, english.c_str());
@@ -668,8 +667,8 @@ void TestExercise::secretsInTheTextAreFound()
             hinted = true;
             QCOMPARE(l.task, task.id);
             QCOMPARE(l.hint, task.hints.size());
-            QCOMPARE(l.note.location, "/exercise/tasks/0/hints/" +
-                                          std::to_string(task.hints.size() - 1));
+            QCOMPARE(l.note.location,
+                     "/exercise/tasks/0/hints/" + std::to_string(task.hints.size() - 1));
             QVERIFY(l.note.arg("task") && l.note.arg("task")->text == task.id);
             const core::DiagnosticArg* h = l.note.arg("hint");
             QVERIFY(h && h->kind == core::DiagnosticArg::Kind::Count &&

@@ -14,34 +14,34 @@
 #include "diagnostics/text.h"
 #include "document/casedocument.h"
 #include "document/diagnostictext.h"
+#include "document/unitformat.h"
 #include "edr/edrworkspace.h"
 #include "edr/rules.h"
 #include "i18n/i18n.h"
 #include "mainwindow.h"
 #include "panels/parameterpanel.h"
-#include "document/unitformat.h"
 #include "render/displayunits.h"
 #include "report/reporttext.h"
+#include "report/reportwriter.h"
 #include "training/saveexercisedialog.h"
 #include "training/traininggallery.h"
-#include "report/reportwriter.h"
 
 #include <QAction>
 #include <QApplication>
-#include <QDockWidget>
-#include <QFile>
-#include <QHash>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QGroupBox>
+#include <QHash>
 #include <QLabel>
-#include <QLineEdit>
-#include <QListWidget>
-#include <QPlainTextEdit>
 #include <QLayout>
 #include <QLibraryInfo>
+#include <QLineEdit>
+#include <QListWidget>
 #include <QMenu>
 #include <QMenuBar>
+#include <QPlainTextEdit>
 #include <QRegularExpression>
 #include <QSet>
 #include <QTabWidget>
@@ -345,13 +345,16 @@ void TestTranslations::secretsInTextAreTranslated()
     std::vector<core::Diagnostic> notes;
     for (const core::DiagnosticTemplate& x : core::diagnosticCatalogue())
         if (std::string_view(x.code).rfind("exercise.leak.", 0) == 0)
-            notes.push_back(core::Diagnostic{
-                x.code, core::Severity::Warning, {},
-                {core::DiagnosticArg::textArg("printed", "27 mph"),
-                 core::DiagnosticArg::textArg("task", "closing"), core::DiagnosticArg::count("hint", 2),
-                 core::DiagnosticArg::textArg("input", "vc0"),
-                 core::DiagnosticArg::textArg("truthTask", "closing"),
-                 core::DiagnosticArg::textArg("known", "closing_speed")}});
+            notes.push_back(
+                core::Diagnostic{x.code,
+                                 core::Severity::Warning,
+                                 {},
+                                 {core::DiagnosticArg::textArg("printed", "27 mph"),
+                                  core::DiagnosticArg::textArg("task", "closing"),
+                                  core::DiagnosticArg::count("hint", 2),
+                                  core::DiagnosticArg::textArg("input", "vc0"),
+                                  core::DiagnosticArg::textArg("truthTask", "closing"),
+                                  core::DiagnosticArg::textArg("known", "closing_speed")}});
     QCOMPARE(notes.size(), std::size_t(15)); // 5 texts, 3 secrets
     const std::map<QString, QStringList> places{
         {QStringLiteral("de"),
@@ -360,11 +363,13 @@ void TestTranslations::secretsInTextAreTranslated()
           QStringLiteral("Aufgabe closing, Hinweis 2: ")}},
         {QStringLiteral("es"),
          {QStringLiteral("título: "), QStringLiteral("notas: "), QStringLiteral("enunciado: "),
-          QStringLiteral("tarea closing, pregunta: "), QStringLiteral("tarea closing, pista 2: ")}}};
+          QStringLiteral("tarea closing, pregunta: "),
+          QStringLiteral("tarea closing, pista 2: ")}}};
     for (const auto& [language, starts] : places) {
         installTranslators(language);
         for (std::size_t i = 0; i < notes.size(); ++i) {
-            const QString text = trajecta::ui::diagnosticMessage(notes[i], core::UnitSystem::Metric);
+            const QString text =
+                trajecta::ui::diagnosticMessage(notes[i], core::UnitSystem::Metric);
             const QString english =
                 QString::fromStdString(core::diagnosticEnglish(notes[i], core::UnitSystem::Metric));
             QVERIFY2(text != english && text.startsWith(starts[int(i / 3)]) &&
@@ -382,7 +387,8 @@ void TestTranslations::exerciseLevelsAreTranslated()
 {
     const std::map<QString, QStringList> words{
         {QStringLiteral("de"),
-         {QStringLiteral("Einstieg"), QStringLiteral("Fortgeschritten"), QStringLiteral("Experte")}},
+         {QStringLiteral("Einstieg"), QStringLiteral("Fortgeschritten"),
+          QStringLiteral("Experte")}},
         {QStringLiteral("es"),
          {QStringLiteral("inicial"), QStringLiteral("intermedio"), QStringLiteral("avanzado")}}};
     const std::vector<std::string>& levels = core::exerciseLevels();
