@@ -69,11 +69,6 @@ double vehicleBestK2(const EdrSampledVehicle& v)
     return v.yawInertia.best / v.mass.best;
 }
 
-bool inside(const std::optional<std::pair<double, double>>& cut, double v)
-{
-    return !cut || (v >= cut->first && v <= cut->second);
-}
-
 // sin and cos of x0 + d from those of x0: Taylor polynomials for |d| < 0.35 rad (remainders
 // below 1e-18, under double rounding), libm beyond. Angles in a Monte Carlo scatter around
 // their best estimate, so this replaces most sincos calls.
@@ -119,59 +114,79 @@ bool inside(const std::optional<std::pair<double, double>>& cut, double v)
     return std::atan2(y, x);
 }
 
-// What one Monte Carlo sample needs of the chain.
+// What one Monte Carlo sample needs of the chain. The cut quantities are kept as a value
+// and a positive scale (the quantity is value / scale), so that no division is needed.
 struct ChainSample {
     Vec2 dv; // own CG delta-V, own frame
     double dvNorm;
-    Vec2 dv1; // vehicle 1's CG delta-V, its frame
-    double dv1Norm;
-    double dw1, dw2;
+    double dv1, dv1Scale; // |Delta v_1^CG|
+    double dw1, dw1Scale; // |Delta omega_1|
+    double dw2, dw2Scale; // |Delta omega_2|
     double closing;
 };
 
+// v / scale inside the cut, for scale > 0.
+bool insideScaled(const std::optional<std::pair<double, double>>& cut, double v, double scale)
+{
+    return !cut || (v >= cut->first * scale && v <= cut->second * scale);
+}
+
 // The chain of solveEdrChain (edrcorrection.h) reduced to the Monte Carlo's outputs, with
-// the divisions folded: 1/gamma = 1 + h^2/k^2 = 1 + dw (r x dv) / |dv|^2. The test
-// "monteCarloMatchesChain" holds it to solveEdrChain. `c`, `s`: cos and sin of theta2.
+// its divisions folded into four (a division is the dearest operation of the sample; the
+// blocked loop is limited by them):
+// - the 2 x 2 system (I + r_A x r / k^2) times k^2, whose determinant is k^4 that of the
+//   chain, solved with one division: dv = k^2 adj(M) dv_A / det;
+// - 1/gamma = 1 + h^2/k^2 = 1 + (r x dv)^2 / (k^2 |dv|^2) for each vehicle; the other
+//   vehicle's delta-V is -(m / m_o) times dv turned into its frame (g), so its term is
+//   1 + (r_o x g)^2 / (k_o^2 |dv|^2), and the mass ratio cancels there;
+// - |dv_1| / (|dv_1| |cos phi|) is the same for either vehicle's delta-V, so with
+//   P = |dv_1 . u| / (m / m_o) for vehicle 2's, the closing speed is
+//   ((m_o + m) |dv|^2 k^2 k_o^2 + (r x dv)^2 m_o k_o^2 + m (r_o x g)^2 k^2)
+//     / ((1 + e) P m_o k^2 k_o^2), one division.
+// The test "monteCarloMatchesChain" holds it to solveEdrChain; chainLane (montecarlobatch.cpp)
+// is the same operations in the same order. `c`, `s`: cos and sin of theta2.
 [[gnu::always_inline]] inline bool sampleChain(const EdrChainInput& in, double c, double s, int own,
                                                ChainSample& o)
 {
-    const double ik2 = 1.0 / in.k2;
+    const double k2 = in.k2;
     const Vec2 r = in.r, rA = in.rA;
-    const double a = 1.0 + r.y * rA.y * ik2, b = -r.x * rA.y * ik2;
-    const double cc = -r.y * rA.x * ik2, d = 1.0 + r.x * rA.x * ik2;
+    const double a = k2 + r.y * rA.y, b = -r.x * rA.y;
+    const double cc = -r.y * rA.x, d = k2 + r.x * rA.x;
     const double det = a * d - b * cc;
-    if (std::abs(det) < kR0LineTolerance)
+    if (std::abs(det) < kR0LineTolerance * (k2 * k2))
         return false;
-    const double invDet = 1.0 / det;
-    const Vec2 dv{(d * in.dvA.x - b * in.dvA.y) * invDet, (-cc * in.dvA.x + a * in.dvA.y) * invDet};
+    const double q = k2 / det;
+    const Vec2 dv{(d * in.dvA.x - b * in.dvA.y) * q, (-cc * in.dvA.x + a * in.dvA.y) * q};
     const double dv2 = dv.x * dv.x + dv.y * dv.y;
     if (dv2 == 0.0)
         return false;
     const double torque = r.x * dv.y - r.y * dv.x;
-    const double dw = torque * ik2;
-    const double ratio = in.m / in.mOther, invRatio = in.mOther / in.m;
-    const Vec2 dvo{-ratio * dv.x, -ratio * dv.y};
-    const Vec2 dvoF = own == 0 ? Vec2{c * dvo.x + s * dvo.y, -s * dvo.x + c * dvo.y}
-                               : Vec2{c * dvo.x - s * dvo.y, s * dvo.x + c * dvo.y};
-    const double torqueO = in.rOther.x * dvoF.y - in.rOther.y * dvoF.x;
-    const double dwO = torqueO / in.k2Other;
-    const double invDv2 = 1.0 / dv2;
-    const double invGamma = 1.0 + dw * torque * invDv2;
-    const double invGammaO = 1.0 + dwO * torqueO * invDv2 * invRatio * invRatio;
+    const double m = in.m, mO = in.mOther, k2O = in.k2Other;
+    const Vec2 g = own == 0 ? Vec2{c * dv.x + s * dv.y, -s * dv.x + c * dv.y}
+                            : Vec2{c * dv.x - s * dv.y, s * dv.x + c * dv.y};
+    const double tau = in.rOther.x * g.y - in.rOther.y * g.x;
     const double dvNorm = std::sqrt(dv2);
-    const Vec2 dv1 = own == 0 ? dv : dvoF;
-    const double dv1Norm = own == 0 ? dvNorm : ratio * dvNorm;
-    const double proj = std::abs(c * dv1.x + s * dv1.y); // |dv1| |cos phi|
-    if (proj < 1e-9 * dv1Norm)
+    const double proj = own == 0 ? std::abs(c * dv.x + s * dv.y) : std::abs(c * g.x + s * g.y);
+    if (proj < 1e-9 * dvNorm)
         return false;
+    const double num = (mO + m) * dv2 * k2 * k2O + torque * torque * mO * k2O + m * tau * tau * k2;
     o.dv = dv;
     o.dvNorm = dvNorm;
-    o.dv1 = dv1;
-    o.dv1Norm = dv1Norm;
-    o.dw1 = own == 0 ? dw : dwO;
-    o.dw2 = own == 0 ? dwO : dw;
-    o.closing = dvNorm * (invGamma + ratio * invGammaO) * dv1Norm / ((1.0 + in.restitution) * proj);
+    o.dv1 = own == 0 ? dvNorm : m * dvNorm;
+    o.dv1Scale = own == 0 ? 1.0 : mO;
+    const double w = std::abs(torque), wO = m * std::abs(tau), wOScale = mO * k2O;
+    o.dw1 = own == 0 ? w : wO;
+    o.dw1Scale = own == 0 ? k2 : wOScale;
+    o.dw2 = own == 0 ? wO : w;
+    o.dw2Scale = own == 0 ? wOScale : k2;
+    o.closing = num / ((1.0 + in.restitution) * proj * mO * k2 * k2O);
     return true;
+}
+
+bool passesCuts(const EdrSelectionCuts& cuts, const ChainSample& r)
+{
+    return insideScaled(cuts.dv1Cg, r.dv1, r.dv1Scale) && insideScaled(cuts.dw1, r.dw1, r.dw1Scale) &&
+           insideScaled(cuts.dw2, r.dw2, r.dw2Scale);
 }
 
 // Everything the samples of a run share, prepared once: the samplers, the corridor, the
@@ -407,8 +422,7 @@ struct Kernel {
         ChainSample r;
         if (!sampleChain(c, ct, st, own, r))
             return kEdrFailed;
-        if (!inside(cuts.dv1Cg, r.dv1Norm) || !inside(cuts.dw1, std::abs(r.dw1)) ||
-            !inside(cuts.dw2, std::abs(r.dw2)))
+        if (!passesCuts(cuts, r))
             return kEdrCut;
         outputs(r, v);
         return kEdrAccepted;
@@ -468,8 +482,7 @@ ChunkTally runChunkReference(const Kernel& kernel, std::uint64_t seed, std::uint
             ++failed;
             continue;
         }
-        if (!inside(k.cuts.dv1Cg, r.dv1Norm) || !inside(k.cuts.dw1, std::abs(r.dw1)) ||
-            !inside(k.cuts.dw2, std::abs(r.dw2))) {
+        if (!passesCuts(k.cuts, r)) {
             ++cut;
             continue;
         }

@@ -79,37 +79,32 @@ template <bool YawVaries, bool ThetaVaries, bool Own0>
     const double dvAx = cy * l - sy * t, dvAy = sy * l + cy * t;
     const double rAx = in.rAx[i], rAy = in.rAy[i];
     const double rx = in.rx[i], ry = in.ry[i];
-    const double ik2 = 1.0 / in.k2[i];
-    const double a = 1.0 + ry * rAy * ik2, b = -rx * rAy * ik2;
-    const double cc = -ry * rAx * ik2, d = 1.0 + rx * rAx * ik2;
+    const double k2 = in.k2[i];
+    const double a = k2 + ry * rAy, b = -rx * rAy;
+    const double cc = -ry * rAx, d = k2 + rx * rAx;
     const double det = a * d - b * cc;
-    const double invDet = 1.0 / det;
-    const double dvx = (d * dvAx - b * dvAy) * invDet, dvy = (-cc * dvAx + a * dvAy) * invDet;
+    const double q = k2 / det;
+    const double dvx = (d * dvAx - b * dvAy) * q, dvy = (-cc * dvAx + a * dvAy) * q;
     const double dv2 = dvx * dvx + dvy * dvy;
     const double torque = rx * dvy - ry * dvx;
-    const double dw = torque * ik2;
-    const double m = in.m[i], mO = in.mO[i];
-    const double ratio = m / mO, invRatio = mO / m;
-    const double dvox = -ratio * dvx, dvoy = -ratio * dvy;
+    const double m = in.m[i], mO = in.mO[i], k2O = in.k2O[i];
     constexpr bool own0 = Own0;
-    const double dvoFx = own0 ? ct * dvox + st * dvoy : ct * dvox - st * dvoy;
-    const double dvoFy = own0 ? -st * dvox + ct * dvoy : st * dvox + ct * dvoy;
-    const double torqueO = in.rxO[i] * dvoFy - in.ryO[i] * dvoFx;
-    const double dwO = torqueO / in.k2O[i];
-    const double invDv2 = 1.0 / dv2;
-    const double invGamma = 1.0 + dw * torque * invDv2;
-    const double invGammaO = 1.0 + dwO * torqueO * invDv2 * invRatio * invRatio;
+    const double gx = own0 ? ct * dvx + st * dvy : ct * dvx - st * dvy;
+    const double gy = own0 ? -st * dvx + ct * dvy : st * dvx + ct * dvy;
+    const double tau = in.rxO[i] * gy - in.ryO[i] * gx;
     const double dvNorm = std::sqrt(dv2);
-    const double dv1x = own0 ? dvx : dvoFx, dv1y = own0 ? dvy : dvoFy;
-    const double dv1Norm = own0 ? dvNorm : ratio * dvNorm;
-    const double proj = std::abs(ct * dv1x + st * dv1y);
-    const bool failed = (std::abs(det) < kR0LineTolerance) | (dv2 == 0.0) | (proj < 1e-9 * dv1Norm);
-    const double closing =
-        dvNorm * (invGamma + ratio * invGammaO) * dv1Norm / ((1.0 + in.eps[i]) * proj);
-    const double dw1 = own0 ? dw : dwO, dw2 = own0 ? dwO : dw;
-    const bool cut = !within(k.cutDv1, k.dv1Lo, k.dv1Hi, dv1Norm) |
-                     !within(k.cutDw1, k.dw1Lo, k.dw1Hi, std::abs(dw1)) |
-                     !within(k.cutDw2, k.dw2Lo, k.dw2Hi, std::abs(dw2));
+    const double proj = own0 ? std::abs(ct * dvx + st * dvy) : std::abs(ct * gx + st * gy);
+    const bool failed =
+        (std::abs(det) < kR0LineTolerance * (k2 * k2)) | (dv2 == 0.0) | (proj < 1e-9 * dvNorm);
+    const double num = (mO + m) * dv2 * k2 * k2O + torque * torque * mO * k2O + m * tau * tau * k2;
+    const double closing = num / ((1.0 + in.eps[i]) * proj * mO * k2 * k2O);
+    const double dv1 = own0 ? dvNorm : m * dvNorm, dv1Scale = own0 ? 1.0 : mO;
+    const double w = std::abs(torque), wO = m * std::abs(tau), wOScale = mO * k2O;
+    const double dw1 = own0 ? w : wO, dw1Scale = own0 ? k2 : wOScale;
+    const double dw2 = own0 ? wO : w, dw2Scale = own0 ? wOScale : k2;
+    const bool cut = !within(k.cutDv1, k.dv1Lo * dv1Scale, k.dv1Hi * dv1Scale, dv1) |
+                     !within(k.cutDw1, k.dw1Lo * dw1Scale, k.dw1Hi * dw1Scale, dw1) |
+                     !within(k.cutDw2, k.dw2Lo * dw2Scale, k.dw2Hi * dw2Scale, dw2);
     bool farPdof;
     const double pdof = k.pdofOrigin + atanPoly(k.bestUx * dvy - k.bestUy * dvx,
                                                 k.bestUx * dvx + k.bestUy * dvy, farPdof);
