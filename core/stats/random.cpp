@@ -69,33 +69,95 @@ void fillScalar(Xoshiro256Plus (&g)[4], double* out, std::size_t n)
         for (int w = 0; w < 4; ++w)
             g[l].s[w] = a[w][l];
 }
+
+// The same step with AVX-512 on 256-bit registers: the rotation is one instruction, and the
+// 53-bit integer r >> 11 converts to double exactly in one (vcvtuqq2pd); the compiler
+// merges the exclusive-ors into three-way ones. The fill's dearest part (14 % of a Monte
+// Carlo) was this loop's count of operations a step.
+[[gnu::target("avx512f,avx512vl,avx512dq")]] void fillAvx512(Xoshiro256Plus (&g)[4], double* out,
+                                                              std::size_t n)
+{
+    alignas(32) std::uint64_t a[4][4]; // [word][lane]
+    for (int l = 0; l < 4; ++l)
+        for (int w = 0; w < 4; ++w)
+            a[w][l] = g[l].s[w];
+    __m256i s0 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[0]));
+    __m256i s1 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[1]));
+    __m256i s2 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[2]));
+    __m256i s3 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[3]));
+    const __m256d scale = _mm256_set1_pd(0x1.0p-53);
+    for (std::size_t i = 0; i + 4 <= n; i += 4) {
+        const __m256i r = _mm256_add_epi64(s0, s3);
+        const __m256i t = _mm256_slli_epi64(s1, 17);
+        s2 = _mm256_xor_si256(s2, s0);
+        s3 = _mm256_xor_si256(s3, s1);
+        s1 = _mm256_xor_si256(s1, s2);
+        s0 = _mm256_xor_si256(s0, s3);
+        s2 = _mm256_xor_si256(s2, t);
+        s3 = _mm256_rol_epi64(s3, 45);
+        _mm256_storeu_pd(out + i,
+                         _mm256_mul_pd(_mm256_cvtepu64_pd(_mm256_srli_epi64(r, 11)), scale));
+    }
+    _mm256_store_si256(reinterpret_cast<__m256i*>(a[0]), s0);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(a[1]), s1);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(a[2]), s2);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(a[3]), s3);
+    for (int l = 0; l < 4; ++l)
+        for (int w = 0; w < 4; ++w)
+            g[l].s[w] = a[w][l];
+}
 #endif
 
 } // namespace
 
-void xoshiroFillLanes(Xoshiro256Plus (&g)[4], double* out, std::size_t n, bool avx2)
+void xoshiroFillLanes(Xoshiro256Plus (&g)[4], double* out, std::size_t n, XoshiroIsa isa)
 {
 #if defined(TRAJECTA_RANDOM_X86)
-    if (avx2) {
+    if (isa == XoshiroIsa::Avx512) {
+        fillAvx512(g, out, n);
+        return;
+    }
+    if (isa == XoshiroIsa::Avx2) {
         fillAvx2(g, out, n);
         return;
     }
 #endif
-    (void)avx2;
+    (void)isa;
     fillScalar(g, out, n);
 }
 
-bool xoshiroAvx2Available()
+bool xoshiroIsaAvailable(XoshiroIsa isa)
 {
 #if defined(TRAJECTA_RANDOM_X86)
-    static const bool has = [] {
+    static const bool avx2 = [] {
         __builtin_cpu_init();
         return __builtin_cpu_supports("avx2") != 0;
     }();
-    return has;
-#else
+    static const bool avx512 = [] {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+               __builtin_cpu_supports("avx512dq");
+    }();
+    switch (isa) {
+    case XoshiroIsa::Scalar:
+        return true;
+    case XoshiroIsa::Avx2:
+        return avx2;
+    case XoshiroIsa::Avx512:
+        return avx512;
+    }
     return false;
+#else
+    return isa == XoshiroIsa::Scalar;
 #endif
+}
+
+XoshiroIsa xoshiroBestIsa()
+{
+    static const XoshiroIsa best = xoshiroIsaAvailable(XoshiroIsa::Avx512) ? XoshiroIsa::Avx512
+                                   : xoshiroIsaAvailable(XoshiroIsa::Avx2) ? XoshiroIsa::Avx2
+                                                                           : XoshiroIsa::Scalar;
+    return best;
 }
 
 } // namespace trajecta::core

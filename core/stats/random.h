@@ -16,8 +16,9 @@
 //     x0 = seed XOR ((4 k + l) * 0xd1342543de82ef95 + 0x2545f4914f6cdd1d)    (mod 2^64).
 // The uniforms of a stream are lane 0, 1, 2, 3, 0, 1, ... in turn (four independent
 // chains let the processor compute them side by side; the order is fixed). Where the
-// processor has AVX2 (chosen at run time), the four lanes are stepped in one register: the
-// same integer operations, and the same conversion to double (exact), so the same bits.
+// processor has AVX2 or AVX-512 (chosen at run time), the four lanes are stepped in one
+// register: the same integer operations, and the same conversion to double (exact), so the
+// same bits.
 //
 // Uniform: the top 53 bits of a xoshiro256+ output divided by 2^53, on [0, 1).
 // Normal: the Marsaglia polar method (Marsaglia and Bray 1964) on pairs of uniforms, each
@@ -63,12 +64,18 @@ struct Xoshiro256Plus {
     }
 };
 
+/// Which version of the lanes' loop runs: one lane at a time, the four lanes in one AVX2
+/// register, or in one register with AVX-512's rotation and 64-bit conversion (AVX-512 F,
+/// VL and DQ on 256-bit registers: fewer operations a step, the same bits).
+enum class XoshiroIsa { Scalar, Avx2, Avx512 };
 /// The uniforms of four interleaved generators, lane 0, 1, 2, 3, 0, ... (n a multiple of
-/// 4): out[4 i + l] = g[l].next(). With `avx2` (only where xoshiroAvx2Available()) the four
-/// lanes step in one AVX2 register; the numbers are the same bits either way.
-void xoshiroFillLanes(Xoshiro256Plus (&g)[4], double* out, std::size_t n, bool avx2);
-/// True when this processor runs xoshiroFillLanes' AVX2 version.
-bool xoshiroAvx2Available();
+/// 4): out[4 i + l] = g[l].next(). `isa` must be one this processor runs
+/// (xoshiroIsaAvailable); the numbers are the same bits with each.
+void xoshiroFillLanes(Xoshiro256Plus (&g)[4], double* out, std::size_t n, XoshiroIsa isa);
+/// True when this processor runs that version.
+bool xoshiroIsaAvailable(XoshiroIsa isa);
+/// The fastest version this processor runs.
+XoshiroIsa xoshiroBestIsa();
 
 /// The random numbers of one chunk of a Monte Carlo (see the seeding rule above).
 class RandomStream {
@@ -107,7 +114,7 @@ public:
         if (n == 0)
             return;
         const std::size_t direct = n / kLanes * kLanes;
-        xoshiroFillLanes(m_g, out, direct, m_avx2);
+        xoshiroFillLanes(m_g, out, direct, m_isa);
         out += direct;
         n -= direct;
         if (n == 0)
@@ -146,7 +153,7 @@ private:
 
     void refill()
     {
-        xoshiroFillLanes(m_g, m_buf, kBuffer, m_avx2);
+        xoshiroFillLanes(m_g, m_buf, kBuffer, m_isa);
         m_pos = 0;
     }
 
@@ -155,7 +162,7 @@ private:
     std::size_t m_pos = kBuffer;
     double m_spare = 0.0;
     bool m_haveSpare = false;
-    bool m_avx2 = xoshiroAvx2Available();
+    XoshiroIsa m_isa = xoshiroBestIsa();
 };
 
 } // namespace trajecta::core

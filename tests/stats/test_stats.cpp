@@ -157,11 +157,13 @@ void TestStats::seedingRule()
         QCOMPARE(filled[i], want);
         QCOMPARE(byPieces[i], want);
     }
-    // Both versions of the lanes' loop (scalar, and AVX2 where the processor has it) give
-    // the same bits as the lanes one by one.
-    for (bool avx2 : {false, true}) {
-        if (avx2 && !xoshiroAvx2Available())
+    // Every version of the lanes' loop (scalar, and AVX2 and AVX-512 where the processor
+    // has them) gives the same bits as the lanes one by one.
+    for (XoshiroIsa isa : {XoshiroIsa::Scalar, XoshiroIsa::Avx2, XoshiroIsa::Avx512}) {
+        if (!xoshiroIsaAvailable(isa)) {
+            qInfo("this processor does not run xoshiro version %d", int(isa));
             continue;
+        }
         Xoshiro256Plus g[4], one[4];
         for (std::uint64_t l = 0; l < 4; ++l) {
             std::uint64_t x = seed ^ (l * 0xd1342543de82ef95ULL + 0x2545f4914f6cdd1dULL);
@@ -171,11 +173,11 @@ void TestStats::seedingRule()
         }
         std::vector<double> out(4096);
         for (int round = 0; round < 50; ++round) {
-            xoshiroFillLanes(g, out.data(), out.size(), avx2);
+            xoshiroFillLanes(g, out.data(), out.size(), isa);
             for (std::size_t i = 0; i < out.size(); ++i) {
                 const double want = one[i % 4].next();
                 if (std::memcmp(&out[i], &want, sizeof want) != 0)
-                    QFAIL(qPrintable(QString("avx2 %1: number %2 differs").arg(avx2).arg(i)));
+                    QFAIL(qPrintable(QString("version %1: number %2 differs").arg(int(isa)).arg(i)));
             }
         }
     }
