@@ -518,7 +518,7 @@ ChunkTally runChunkBlocked(const Kernel& kernel, std::uint64_t seed, std::uint64
     const Kernel k = kernel;
     RandomStream rng(seed, chunk);
     // Value-initialised once: the block loop reads whole blocks, past n too. On the stack
-    // (42 kB): from the heap, each chunk's allocation came back as fresh zeroed pages.
+    // (21 kB): from the heap, each chunk's allocation came back as fresh zeroed pages.
     EdrBlockInputs inputs{};
     EdrBlockOutputs outputs{};
     EdrBlockInputs* const in = &inputs;
@@ -632,6 +632,22 @@ Binning fineBinning(const EdrDistribution& d, int bins, std::size_t& sub)
     sub = std::clamp<std::size_t>(65535 / coarse, 1, 128);
     return Binning(d.min, d.max - d.min, coarse * sub);
 }
+
+// A value's reported bin: its fine bin (fineBinning) over `sub`, as b / sub =
+// (b ceil(2^32 / sub)) >> 32 (exact for b, sub < 2^16), a multiplication where a division
+// cost most of the summary's loop over the bins.
+struct CoarseBin {
+    Binning fine;
+    std::uint64_t inverse;
+    CoarseBin(const Binning& f, std::size_t sub)
+        : fine(f), inverse(((std::uint64_t(1) << 32) + sub - 1) / sub)
+    {
+    }
+    [[gnu::always_inline]] std::size_t operator()(double v) const
+    {
+        return static_cast<std::size_t>((fine(v) * inverse) >> 32);
+    }
+};
 
 // Where the samples of ranks[q] sit: their sub-bin, the samples before it, and their slice
 // of the gather buffer (ranks in one sub-bin share its slice).
@@ -859,26 +875,23 @@ bool countingPass(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned
 // The reported histograms, counted during the first search pass: the kept columns' fine
 // bins over [min, max] (fineBinning), `sub` of them to a reported bin.
 struct HistogramCounter {
-    std::array<Binning, kEdrOutputCount> fine;
-    std::array<std::size_t, kEdrOutputCount> sub{};
+    std::vector<CoarseBin> coarseOf;
     std::vector<std::vector<std::uint64_t>> counts; // [thread * outputs + output][bin]
     HistogramCounter(const EdrMonteCarloResult& result, int bins, unsigned threads)
         : counts(threads * kEdrOutputCount,
                  std::vector<std::uint64_t>(static_cast<std::size_t>(std::max(bins, 1)), 0))
     {
         for (int j = 0; j < kEdrOutputCount; ++j) {
-            fine[j] = fineBinning(result.outputs[j], bins, sub[j]);
-            inverse[j] = ((std::uint64_t(1) << 32) + sub[j] - 1) / sub[j];
+            std::size_t sub = 1;
+            const Binning fine = fineBinning(result.outputs[j], bins, sub);
+            coarseOf.emplace_back(fine, sub);
         }
     }
-    // b / sub as (b * ceil(2^32 / sub)) >> 32: exact for b < 2^16 and sub < 2^16, and a
-    // multiplication where a division per sample and output cost a third of the pass.
-    std::array<std::uint64_t, kEdrOutputCount> inverse{};
     [[gnu::always_inline]] void add(unsigned t, const double* v)
     {
         std::vector<std::uint64_t>* c = &counts[t * kEdrOutputCount];
         for (int j = 0; j < kEdrOutputCount; ++j)
-            ++c[j][(fine[j](v[j]) * inverse[j]) >> 32];
+            ++c[j][coarseOf[j](v[j])];
     }
     void store(EdrMonteCarloResult& result) const
     {
@@ -1172,20 +1185,30 @@ namespace {
 // by one; bit 1 + s when it holds a percentile's rank and its samples go to bucket s.
 constexpr std::uint8_t kStraddles = 1;
 
-// The bounds of the values a provisional bin can hold, within [lo, hi] (the column's
+// The bounds of the values provisional bins can hold, within [lo, hi] (the column's
 // extremes): b <= (v - l) scale < b + 1 with two roundings, so v lies within 3 ulps of
-// [l + b / scale, l + (b + 1) / scale]; the margin is wider by far.
-std::pair<double, double> binBounds(const Binning& p, std::size_t b, double lo, double hi)
-{
-    if (p.scale == 0.0)
-        return {lo, hi};
-    const double a = p.lo + static_cast<double>(b) / p.scale;
-    const double z = p.lo + static_cast<double>(b + 1) / p.scale;
-    const double margin = 1e-12 * (std::abs(p.lo) + std::abs(a) + std::abs(z));
-    const double l = b == 0 ? lo : std::max(lo, a - margin);
-    const double h = static_cast<double>(b) == p.last ? hi : std::min(hi, z + margin);
-    return {l, h};
-}
+// [l + b w, l + (b + 1) w], w = 1 / scale; the margin, with that of b w against b / scale,
+// is wider by far. Multiplications only: the summary takes them for every bin.
+struct BinBounds {
+    Binning p;
+    double lo, hi, width, margin;
+    BinBounds(const Binning& pilot, double lo_, double hi_)
+        : p(pilot), lo(lo_), hi(hi_), width(pilot.scale > 0.0 ? 1.0 / pilot.scale : 0.0),
+          margin(1e-12 * (2.0 * std::abs(pilot.lo) + 2.0 * (pilot.last + 1.0) * width))
+    {
+    }
+    [[gnu::always_inline]] std::pair<double, double> operator()(std::size_t b) const
+    {
+        if (p.scale == 0.0)
+            return {lo, hi};
+        const double a = p.lo + static_cast<double>(b) * width;
+        const double z = p.lo + static_cast<double>(b + 1) * width;
+        const double l = b == 0 ? lo : std::max(lo, a - margin);
+        const double h = static_cast<double>(b) == p.last ? hi : std::min(hi, z + margin);
+        return {l, h};
+    }
+};
+
 
 // The summary of the kept columns (see above). `counts` are each thread's provisional
 // counts; `d` of each output holds its best estimate and extremes.
@@ -1197,8 +1220,7 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
     if (n == 0)
         return;
     const std::array<std::size_t, 3> ranks = percentileRanks(n);
-    std::array<Binning, kEdrOutputCount> fine;
-    std::array<std::size_t, kEdrOutputCount> sub{};
+    std::vector<CoarseBin> coarseOf;
     std::array<RankBins, kEdrOutputCount> rb;
     std::array<std::array<int, 3>, kEdrOutputCount> slot{};
     const std::size_t coarse = static_cast<std::size_t>(std::max(bins, 1));
@@ -1211,14 +1233,17 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
                 total[b] += c[b];
         }
         EdrDistribution& d = result.outputs[j];
-        fine[j] = fineBinning(d, bins, sub[j]);
+        std::size_t sub = 1;
+        const Binning fine = fineBinning(d, bins, sub);
+        const CoarseBin& coarseBin = coarseOf.emplace_back(fine, sub);
         d.histogram.counts.assign(coarse, 0);
         std::uint8_t* flags = sc.flags.data() + j * kPilotBins;
+        const BinBounds bounds(pilot[j], d.min, d.max);
         for (std::size_t b = 0; b < kPilotBins; ++b) {
             if (total[b] == 0)
                 continue;
-            const auto [l, h] = binBounds(pilot[j], b, d.min, d.max);
-            const std::size_t cl = fine[j](l) / sub[j], ch = fine[j](h) / sub[j];
+            const auto [l, h] = bounds(b);
+            const std::size_t cl = coarseBin(l), ch = coarseBin(h);
             if (cl == ch)
                 d.histogram.counts[cl] += total[b];
             else
@@ -1237,6 +1262,7 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
     struct Found {
         std::vector<std::uint64_t> counts;
         std::vector<double> bucket[3];
+        std::vector<std::uint32_t> hits;
     };
     std::vector<Found> found(parts * kEdrOutputCount);
     const DerivedOutputs derived{sc.values[0].get(), sc.values[1].get(), sc.bestUx, sc.bestUy,
@@ -1249,18 +1275,12 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
             const std::uint8_t* flags = sc.flags.data() + j * kPilotBins;
             const std::uint16_t* idx = sc.bins[j].get();
             const double* x = kKeptColumnOf[j] >= 0 ? sc.values[kKeptColumnOf[j]].get() : nullptr;
-            const auto take = [&](std::size_t i) {
-                const std::uint8_t g = flags[idx[i]];
-                if (g == 0)
-                    return;
-                const double v = x ? x[i] : derived(j, i);
-                if (g & kStraddles)
-                    ++f.counts[fine[j](v) / sub[j]];
-                if (g >> 1)
-                    f.bucket[std::countr_zero(static_cast<unsigned>(g >> 1))].push_back(v);
-            };
-            // Eight flags tested with one branch: 0.2 % of the samples are taken (IPTM
-            // recorder A), and a branch per sample cost three times as much.
+            // First the flagged samples' numbers, eight flags tested with one branch
+            // (0.2 % of the samples are flagged for IPTM recorder A, and a branch per
+            // sample cost three times as much); then their values, whose loads miss the
+            // cache but no longer wait for each other.
+            std::vector<std::uint32_t>& hits = f.hits;
+            hits.clear();
             std::size_t i = begin;
             for (; i + 8 <= end; i += 8) {
                 const unsigned any = flags[idx[i]] | flags[idx[i + 1]] | flags[idx[i + 2]] |
@@ -1268,10 +1288,20 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
                                      flags[idx[i + 6]] | flags[idx[i + 7]];
                 if (any)
                     for (std::size_t k = i; k < i + 8; ++k)
-                        take(k);
+                        if (flags[idx[k]])
+                            hits.push_back(static_cast<std::uint32_t>(k));
             }
             for (; i < end; ++i)
-                take(i);
+                if (flags[idx[i]])
+                    hits.push_back(static_cast<std::uint32_t>(i));
+            for (const std::uint32_t k : hits) {
+                const std::uint8_t g = flags[idx[k]];
+                const double v = x ? x[k] : derived(j, k);
+                if (g & kStraddles)
+                    ++f.counts[coarseOf[j](v)];
+                if (g >> 1)
+                    f.bucket[std::countr_zero(static_cast<unsigned>(g >> 1))].push_back(v);
+            }
         }
     });
     std::vector<double> all;

@@ -16,8 +16,9 @@
 
 namespace trajecta::core {
 
-/// Samples per block: 15 input arrays, 5 output arrays and the uniforms stay in L1/L2.
-inline constexpr std::size_t kEdrBlock = 256;
+/// Samples per block: 15 input arrays, 5 output arrays and the uniforms (34 kB) stay in
+/// the first-level cache.
+inline constexpr std::size_t kEdrBlock = 128;
 
 /// The inputs of a block, one array per input (SI). Angles are drawn as offsets from
 /// their best estimate.

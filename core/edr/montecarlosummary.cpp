@@ -24,20 +24,6 @@ void fineBinsScalar(const double* x, std::size_t begin, std::size_t n, double lo
     }
 }
 
-void gatherScalar(const double* x, std::size_t i, std::size_t n, const std::uint16_t* idx,
-                  const std::uint16_t bins[3], std::size_t fill[3], double* out)
-{
-    for (; i < n; ++i) {
-        const std::uint16_t b = idx[i];
-        if (b == bins[0])
-            out[fill[0]++] = x[i];
-        else if (b == bins[1])
-            out[fill[1]++] = x[i];
-        else if (b == bins[2])
-            out[fill[2]++] = x[i];
-    }
-}
-
 #if defined(TRAJECTA_EDR_X86)
 // Two samples a step. max(f, 0) then min(., last) is edrBinOf's clamp: maxpd returns its
 // second operand (0) when f is NaN or both are zeros, minpd returns its first when it is
@@ -62,7 +48,8 @@ void fineBinsSse2(const double* x, std::size_t n, double lo, double scale, doubl
     fineBinsScalar(x, i, n, lo, scale, last, idx, counts);
 }
 
-// Eight samples a step, the bins packed to 16 bits and stored, then counted.
+// Eight samples a step, the bins packed to 16 bits and stored; then counted from the
+// stored bins (a load each, where extracting them from the register took two operations).
 [[gnu::target("avx2")]] void fineBinsAvx2(const double* x, std::size_t n, double lo, double scale,
                                           double last, std::uint16_t* idx, std::uint32_t* counts)
 {
@@ -77,55 +64,12 @@ void fineBinsSse2(const double* x, std::size_t n, double lo, double scale, doubl
         const __m128i b =
             _mm_packus_epi32(_mm256_cvttpd_epi32(f0), _mm256_cvttpd_epi32(f1)); // 0..65535
         _mm_storeu_si128(reinterpret_cast<__m128i*>(idx + i), b);
-        ++counts[_mm_extract_epi16(b, 0)];
-        ++counts[_mm_extract_epi16(b, 1)];
-        ++counts[_mm_extract_epi16(b, 2)];
-        ++counts[_mm_extract_epi16(b, 3)];
-        ++counts[_mm_extract_epi16(b, 4)];
-        ++counts[_mm_extract_epi16(b, 5)];
-        ++counts[_mm_extract_epi16(b, 6)];
-        ++counts[_mm_extract_epi16(b, 7)];
     }
+    for (std::size_t k = 0; k < i; ++k)
+        ++counts[idx[k]];
     fineBinsScalar(x, i, n, lo, scale, last, idx, counts);
 }
 
-// Eight bins compared at a time; a group with a hit is taken sample by sample.
-void gatherSse2(const double* x, std::size_t n, const std::uint16_t* idx,
-                const std::uint16_t bins[3], std::size_t fill[3], double* out)
-{
-    const __m128i b0 = _mm_set1_epi16(static_cast<short>(bins[0]));
-    const __m128i b1 = _mm_set1_epi16(static_cast<short>(bins[1]));
-    const __m128i b2 = _mm_set1_epi16(static_cast<short>(bins[2]));
-    std::size_t i = 0;
-    for (; i + 8 <= n; i += 8) {
-        const __m128i w = _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx + i));
-        const __m128i hit = _mm_or_si128(
-            _mm_or_si128(_mm_cmpeq_epi16(w, b0), _mm_cmpeq_epi16(w, b1)), _mm_cmpeq_epi16(w, b2));
-        if (_mm_movemask_epi8(hit) != 0)
-            gatherScalar(x, i, i + 8, idx, bins, fill, out);
-    }
-    gatherScalar(x, i, n, idx, bins, fill, out);
-}
-
-// Sixteen at a time.
-[[gnu::target("avx2")]] void gatherAvx2(const double* x, std::size_t n, const std::uint16_t* idx,
-                                        const std::uint16_t bins[3], std::size_t fill[3],
-                                        double* out)
-{
-    const __m256i b0 = _mm256_set1_epi16(static_cast<short>(bins[0]));
-    const __m256i b1 = _mm256_set1_epi16(static_cast<short>(bins[1]));
-    const __m256i b2 = _mm256_set1_epi16(static_cast<short>(bins[2]));
-    std::size_t i = 0;
-    for (; i + 16 <= n; i += 16) {
-        const __m256i w = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + i));
-        const __m256i hit =
-            _mm256_or_si256(_mm256_or_si256(_mm256_cmpeq_epi16(w, b0), _mm256_cmpeq_epi16(w, b1)),
-                            _mm256_cmpeq_epi16(w, b2));
-        if (_mm256_movemask_epi8(hit) != 0)
-            gatherScalar(x, i, i + 16, idx, bins, fill, out);
-    }
-    gatherScalar(x, i, n, idx, bins, fill, out);
-}
 #endif
 
 // lo = min(lo, x) as `x < lo ? x : lo` lane by lane (minpd(x, lo) is exactly that), the
@@ -180,20 +124,6 @@ void edrFineBins(EdrBlockIsa isa, const double* x, std::size_t n, double lo, dou
 #else
     (void)isa;
     fineBinsScalar(x, 0, n, lo, scale, last, idx, counts);
-#endif
-}
-
-void edrGatherBins(EdrBlockIsa isa, const double* x, std::size_t n, const std::uint16_t* idx,
-                   const std::uint16_t bins[3], std::size_t fill[3], double* out)
-{
-#if defined(TRAJECTA_EDR_X86)
-    if (isa == EdrBlockIsa::Avx2)
-        gatherAvx2(x, n, idx, bins, fill, out);
-    else
-        gatherSse2(x, n, idx, bins, fill, out);
-#else
-    (void)isa;
-    gatherScalar(x, 0, n, idx, bins, fill, out);
 #endif
 }
 

@@ -3,9 +3,9 @@
 
 #pragma once
 
-// The EDR Monte Carlo's summary of a kept output column (internal to montecarlo.cpp): the
-// fine histogram that locates the percentiles, and the gather of the few samples whose
-// order statistics they are, in vectorised loops (SSE2, and AVX2 chosen at run time).
+// The EDR Monte Carlo's binning of a block's outputs (internal to montecarlo.cpp): the
+// provisional bins that locate the percentiles, and the block's extremes, in vectorised
+// loops (SSE2, and AVX2 chosen at run time).
 // Every sample's bin is the one edrBinOf() gives, bit for bit: the same subtraction,
 // multiplication, clamp and truncation, so the vectorised summary, the scalar one and the
 // re-drawn passes above the in-memory limit count alike (docs/edr-offaxis.md, "Monte Carlo
@@ -32,11 +32,6 @@ namespace trajecta::core {
 /// and ++counts[idx[i]] (counts has last + 1 entries, zero-filled by the caller).
 void edrFineBins(EdrBlockIsa isa, const double* x, std::size_t n, double lo, double scale,
                  double last, std::uint16_t* idx, std::uint32_t* counts);
-
-/// Gathers the samples of x whose idx is one of bins[0..2], in sample order, to
-/// out[fill[q]++] for the first q with idx == bins[q] (bins may repeat).
-void edrGatherBins(EdrBlockIsa isa, const double* x, std::size_t n, const std::uint16_t* idx,
-                   const std::uint16_t bins[3], std::size_t fill[3], double* out);
 
 /// The extremes of x[0, kEdrBlock) folded into lo[0..4] and hi[0..4] for the five output
 /// columns v[j], as lo = min(lo, x) sample by sample would: the same values, and so the

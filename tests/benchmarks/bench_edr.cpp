@@ -66,7 +66,11 @@ static void BM_EdrMonteCarlo(benchmark::State& state)
     s.samples = static_cast<std::size_t>(state.range(0));
     s.seed = 2018;
     s.threads = static_cast<unsigned>(state.range(1));
+    // Warm: the run's columns are allocated once and kept between runs (a GUI slider, a
+    // case's recorders); the first run's allocation is in the command-line figure
+    // (cli_vs_numpy.sh).
     EdrMonteCarlo mc;
+    benchmark::DoNotOptimize(mc.run(in, s).accepted);
     for (auto _ : state) {
         EdrMonteCarloResult r = mc.run(in, s);
         benchmark::DoNotOptimize(r.outputs[4].p50);

@@ -14,6 +14,7 @@
 #include "edr/pulse.h"
 #include "edr/recorder.h"
 #include "edr/vehicle.h"
+#include "stats/percentile.h"
 #include "units/units.h"
 
 #include <QtTest>
@@ -139,6 +140,8 @@ private slots:
     void monteCarloBlocksMatchReference_data();
     void monteCarloBlocksMatchReference();
     void monteCarloSummaryLoopsMatchScalar();
+    void monteCarloKeptSummaryIsExact_data();
+    void monteCarloKeptSummaryIsExact();
 };
 
 void TestEdrCorrection::publishedExample_data()
@@ -908,6 +911,61 @@ void TestEdrCorrection::monteCarloRedrawnEqualsKept()
         QVERIFY(sameDistribution(one.outputs[j], redrawn.outputs[j]));
 }
 
+void TestEdrCorrection::monteCarloKeptSummaryIsExact_data()
+{
+    QTest::addColumn<int>("variant");
+    QTest::newRow("published ranges") << 0;
+    QTest::newRow("heavy tail beyond chunk 0's widened range") << 1;
+    QTest::newRow("vehicle 2, cuts, corridor") << 2;
+}
+
+void TestEdrCorrection::monteCarloKeptSummaryIsExact()
+{
+    // The kept run's summary (provisional bins counted while sampling, straddling bins
+    // binned one by one) against the definition: every kept value binned on [min, max]
+    // (128 fine bins to a reported bin) and sorted for the order statistics.
+    QFETCH(int, variant);
+    EdrMonteCarloInput in = publishedRanges({24.19, 5.09}, -90.0, {-7.80, -1.50});
+    if (variant == 1) {
+        in.vehicles[1].mass =
+            EdrSampledValue::normal(in.vehicles[1].mass.best, in.vehicles[1].mass.best);
+        in.vehicles[1].mass.limits = SampleLimits::above(0.0);
+    }
+    if (variant == 2) {
+        in.ownVehicle = 2;
+        in.sampleCorridor = true;
+        in.cuts.dv1Cg = std::pair{toSI(3.0, "mph"), toSI(60.0, "mph")};
+        in.cuts.dw1 = std::pair{2.0, 50.0};
+    }
+    EdrMonteCarloSettings s;
+    s.samples = 150001;
+    s.seed = 11;
+    s.threads = 2;
+    s.bins = 37;
+    EdrMonteCarlo mc;
+    const EdrMonteCarloResult r = mc.run(in, s);
+    QVERIFY(r.accepted > 1000);
+    if (variant == 2)
+        QVERIFY(r.cut > 0);
+    for (int j = 0; j < kEdrOutputCount; ++j) {
+        std::vector<double> v = mc.keptSamples(EdrOutput(j));
+        QCOMPARE(v.size(), r.accepted);
+        const EdrDistribution& d = r.outputs[j];
+        QCOMPARE(d.min, *std::min_element(v.begin(), v.end()));
+        QCOMPARE(d.max, *std::max_element(v.begin(), v.end()));
+        const std::size_t sub = 65535 / 37 > 128 ? 128 : 65535 / 37;
+        const double fine = double(37 * sub);
+        std::vector<std::uint64_t> counts(37, 0);
+        for (double x : v)
+            ++counts[edrBinOf(x, d.min, fine / (d.max - d.min), fine - 1) / sub];
+        QVERIFY2(counts == d.histogram.counts, edrOutputKey(EdrOutput(j)));
+        std::sort(v.begin(), v.end());
+        QCOMPARE(d.p05, v[percentileRank(0.05, v.size())]);
+        QCOMPARE(d.p50, v[percentileRank(0.50, v.size())]);
+        QCOMPARE(d.p95, v[percentileRank(0.95, v.size())]);
+    }
+}
+
 QTEST_GUILESS_MAIN(TestEdrCorrection)
 void TestEdrCorrection::monteCarloBlocksMatchReference_data()
 {
@@ -1024,7 +1082,7 @@ void TestEdrCorrection::monteCarloBlocksMatchReference()
 
 void TestEdrCorrection::monteCarloSummaryLoopsMatchScalar()
 {
-    // The summary's vectorised loops (baseline SSE2 and AVX2) against edrBinOf and the
+    // The binning's vectorised loops (baseline SSE2 and AVX2) against edrBinOf and the
     // sequential loops, on values that probe the clamp: NaN, infinities, -0, the ends and
     // edges of the range, and a length that leaves a remainder.
     const double lo = -1.5, span = 3.0, bins = 5120;
@@ -1048,14 +1106,6 @@ void TestEdrCorrection::monteCarloSummaryLoopsMatchScalar()
     }
     QCOMPARE(int(want[0]), 0);    // NaN
     QCOMPARE(int(want[1]), 5119); // +inf
-    const std::uint16_t rank[3] = {want[500], want[1700], want[500]};
-    std::vector<double> wantGather[3];
-    for (std::size_t i = 0; i < x.size(); ++i)
-        for (int q = 0; q < 3; ++q)
-            if (want[i] == rank[q]) {
-                wantGather[q].push_back(x[i]);
-                break;
-            }
     for (EdrBlockIsa isa : {EdrBlockIsa::Baseline, EdrBlockIsa::Avx2}) {
         if (isa == EdrBlockIsa::Avx2 && !edrBlockAvx2Available())
             continue;
@@ -1064,14 +1114,6 @@ void TestEdrCorrection::monteCarloSummaryLoopsMatchScalar()
         edrFineBins(isa, x.data(), x.size(), lo, scale, last, idx.data(), counts.data());
         QVERIFY(idx == want);
         QVERIFY(counts == wantCounts);
-        std::vector<double> out(x.size());
-        std::size_t fill[3] = {0, wantGather[0].size(),
-                               wantGather[0].size() + wantGather[1].size()};
-        edrGatherBins(isa, x.data(), x.size(), idx.data(), rank, fill, out.data());
-        std::vector<double> all = wantGather[0];
-        all.insert(all.end(), wantGather[1].begin(), wantGather[1].end());
-        QCOMPARE(fill[1], all.size());
-        QVERIFY(std::memcmp(out.data(), all.data(), all.size() * sizeof(double)) == 0);
         // Extremes of a block as the sequential min and max: NaN never taken.
         double v[5][kEdrBlock];
         for (int j = 0; j < 5; ++j)
