@@ -1226,39 +1226,46 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
     const std::size_t coarse = static_cast<std::size_t>(std::max(bins, 1));
     sc.flags.assign(kEdrOutputCount * kPilotBins, 0);
     for (int j = 0; j < kEdrOutputCount; ++j) {
-        std::vector<std::uint32_t>& total = sc.counts[static_cast<std::size_t>(j)];
-        for (unsigned t = 1; t < countThreads; ++t) {
-            const std::vector<std::uint32_t>& c = sc.counts[t * kEdrOutputCount + j];
-            for (std::size_t b = 0; b < kPilotBins; ++b)
-                total[b] += c[b];
-        }
-        EdrDistribution& d = result.outputs[j];
         std::size_t sub = 1;
-        const Binning fine = fineBinning(d, bins, sub);
-        const CoarseBin& coarseBin = coarseOf.emplace_back(fine, sub);
-        d.histogram.counts.assign(coarse, 0);
-        std::uint8_t* flags = sc.flags.data() + j * kPilotBins;
-        const BinBounds bounds(pilot[j], d.min, d.max);
-        for (std::size_t b = 0; b < kPilotBins; ++b) {
-            if (total[b] == 0)
-                continue;
-            const auto [l, h] = bounds(b);
-            const std::size_t cl = coarseBin(l), ch = coarseBin(h);
-            if (cl == ch)
-                d.histogram.counts[cl] += total[b];
-            else
-                flags[b] = kStraddles;
-        }
-        rb[j] = locateRanks(total, ranks);
-        for (int q = 0, s = -1; q < 3; ++q) {
-            s += q == 0 || rb[j].bin[q] != rb[j].bin[q - 1] ? 1 : 0;
-            slot[j][q] = s;
-            flags[rb[j].bin[q]] |= static_cast<std::uint8_t>(2u << s);
-        }
+        const Binning fine = fineBinning(result.outputs[j], bins, sub);
+        coarseOf.emplace_back(fine, sub);
     }
-    // The scan, the samples split between the threads.
     const unsigned parts = std::clamp<unsigned>(
         static_cast<unsigned>(std::min<std::size_t>(threads, n / 65536)), 1, threads);
+    // Each output's counts added up over the threads, and its bins sorted into those whose
+    // count goes to one reported bin and those to scan; the outputs split between the threads.
+    onThreads(parts, [&](unsigned t) {
+        for (int j = static_cast<int>(t); j < kEdrOutputCount; j += static_cast<int>(parts)) {
+            std::vector<std::uint32_t>& total = sc.counts[static_cast<std::size_t>(j)];
+            for (unsigned u = 1; u < countThreads; ++u) {
+                const std::vector<std::uint32_t>& c = sc.counts[u * kEdrOutputCount + j];
+                for (std::size_t b = 0; b < kPilotBins; ++b)
+                    total[b] += c[b];
+            }
+            EdrDistribution& d = result.outputs[j];
+            const CoarseBin& coarseBin = coarseOf[static_cast<std::size_t>(j)];
+            d.histogram.counts.assign(coarse, 0);
+            std::uint8_t* flags = sc.flags.data() + j * kPilotBins;
+            const BinBounds bounds(pilot[j], d.min, d.max);
+            for (std::size_t b = 0; b < kPilotBins; ++b) {
+                if (total[b] == 0)
+                    continue;
+                const auto [l, h] = bounds(b);
+                const std::size_t cl = coarseBin(l), ch = coarseBin(h);
+                if (cl == ch)
+                    d.histogram.counts[cl] += total[b];
+                else
+                    flags[b] = kStraddles;
+            }
+            rb[j] = locateRanks(total, ranks);
+            for (int q = 0, s = -1; q < 3; ++q) {
+                s += q == 0 || rb[j].bin[q] != rb[j].bin[q - 1] ? 1 : 0;
+                slot[j][q] = s;
+                flags[rb[j].bin[q]] |= static_cast<std::uint8_t>(2u << s);
+            }
+        }
+    });
+    // The scan, the samples split between the threads.
     struct Found {
         std::vector<std::uint64_t> counts;
         std::vector<double> bucket[3];
