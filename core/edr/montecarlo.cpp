@@ -1022,19 +1022,24 @@ bool searchPasses(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned
     }
 }
 
-// A column of n doubles, not zero-filled (every element read was written). On Linux it is
-// aligned to 2 MiB and offered to transparent huge pages: its first touch then costs one
-// page fault per 2 MiB instead of one per 4 KiB (the faults were a quarter of a 10^6-sample
-// command-line run).
+// A column of n doubles, not zero-filled (every element read was written). On Linux a
+// column of 2 MiB or more is aligned to 2 MiB and offered to transparent huge pages: its
+// first touch then costs one page fault per 2 MiB instead of one per 4 KiB (the faults
+// were a quarter of a 10^6-sample command-line run). A smaller one is not: a huge page is
+// zeroed whole on its first touch, which made a 10^4-sample run 2.5 ms dearer.
 double* allocateColumn(std::size_t n)
 {
     constexpr std::size_t kHuge2M = std::size_t(2) << 20;
-    const std::size_t bytes = (n * sizeof(double) + kHuge2M - 1) / kHuge2M * kHuge2M;
-    void* p = std::aligned_alloc(kHuge2M, bytes);
+    const bool huge = n * sizeof(double) >= kHuge2M;
+    const std::size_t align = huge ? kHuge2M : 64;
+    const std::size_t bytes = std::max<std::size_t>(
+        (n * sizeof(double) + align - 1) / align * align, align);
+    void* p = std::aligned_alloc(align, bytes);
     if (!p)
         throw std::bad_alloc();
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    madvise(p, bytes, MADV_HUGEPAGE); // advice only: without it the column works the same
+    if (huge)
+        madvise(p, bytes, MADV_HUGEPAGE); // advice only: without it the column works the same
 #endif
     return static_cast<double*>(p);
 }
