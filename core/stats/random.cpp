@@ -28,6 +28,21 @@ void fillScalar(Xoshiro256Plus (&g)[4], double* out, std::size_t n)
 }
 
 #if defined(TRAJECTA_RANDOM_X86)
+// The lanes' states as words: a[w] holds word w of the four lanes, one register's worth.
+void toWords(const Xoshiro256Plus (&g)[4], std::uint64_t (&a)[4][4])
+{
+    for (int l = 0; l < 4; ++l)
+        for (int w = 0; w < 4; ++w)
+            a[w][l] = g[l].s[w];
+}
+
+void fromWords(const std::uint64_t (&a)[4][4], Xoshiro256Plus (&g)[4])
+{
+    for (int l = 0; l < 4; ++l)
+        for (int w = 0; w < 4; ++w)
+            g[l].s[w] = a[w][l];
+}
+
 // The four lanes in one register: xoshiro256+'s step on each 64-bit element. The uniform
 // (r >> 11) 2^-53 without a 64-bit integer conversion (AVX2 has none): h = r >> 12 < 2^52
 // becomes a double exactly as the bits of 2^52 + h less 2^52, and bit 11 of r adds 2^-53:
@@ -35,9 +50,7 @@ void fillScalar(Xoshiro256Plus (&g)[4], double* out, std::size_t n)
 [[gnu::target("avx2")]] void fillAvx2(Xoshiro256Plus (&g)[4], double* out, std::size_t n)
 {
     alignas(32) std::uint64_t a[4][4]; // [word][lane]
-    for (int l = 0; l < 4; ++l)
-        for (int w = 0; w < 4; ++w)
-            a[w][l] = g[l].s[w];
+    toWords(g, a);
     __m256i s0 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[0]));
     __m256i s1 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[1]));
     __m256i s2 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[2]));
@@ -65,22 +78,18 @@ void fillScalar(Xoshiro256Plus (&g)[4], double* out, std::size_t n)
     _mm256_store_si256(reinterpret_cast<__m256i*>(a[1]), s1);
     _mm256_store_si256(reinterpret_cast<__m256i*>(a[2]), s2);
     _mm256_store_si256(reinterpret_cast<__m256i*>(a[3]), s3);
-    for (int l = 0; l < 4; ++l)
-        for (int w = 0; w < 4; ++w)
-            g[l].s[w] = a[w][l];
+    fromWords(a, g);
 }
 
 // The same step with AVX-512 on 256-bit registers: the rotation is one instruction, and the
-// 53-bit integer r >> 11 converts to double exactly in one (vcvtuqq2pd); the compiler
-// merges the exclusive-ors into three-way ones. The fill's dearest part (14 % of a Monte
-// Carlo) was this loop's count of operations a step.
+// 53-bit integer r >> 11 converts to double exactly in one (vcvtuqq2pd): 12 operations a
+// step instead of 19. The fill (14 % of an EDR Monte Carlo with AVX2) is limited by that
+// count.
 [[gnu::target("avx512f,avx512vl,avx512dq")]] void fillAvx512(Xoshiro256Plus (&g)[4], double* out,
                                                               std::size_t n)
 {
     alignas(32) std::uint64_t a[4][4]; // [word][lane]
-    for (int l = 0; l < 4; ++l)
-        for (int w = 0; w < 4; ++w)
-            a[w][l] = g[l].s[w];
+    toWords(g, a);
     __m256i s0 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[0]));
     __m256i s1 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[1]));
     __m256i s2 = _mm256_load_si256(reinterpret_cast<const __m256i*>(a[2]));
@@ -102,9 +111,7 @@ void fillScalar(Xoshiro256Plus (&g)[4], double* out, std::size_t n)
     _mm256_store_si256(reinterpret_cast<__m256i*>(a[1]), s1);
     _mm256_store_si256(reinterpret_cast<__m256i*>(a[2]), s2);
     _mm256_store_si256(reinterpret_cast<__m256i*>(a[3]), s3);
-    for (int l = 0; l < 4; ++l)
-        for (int w = 0; w < 4; ++w)
-            g[l].s[w] = a[w][l];
+    fromWords(a, g);
 }
 #endif
 
