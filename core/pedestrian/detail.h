@@ -13,6 +13,10 @@
 #include "pedestrian/rules.h"
 #include "units/units.h"
 
+#include <array>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -108,6 +112,79 @@ inline const PedestrianOutputInfo& outputByName(const std::string& name, ImpactT
                                              "model ignores");
     return *o;
 }
+
+/// The inputs an impact type fixes (the rule table's Fixed inputs), resolved from the table
+/// once: each fixed input's member with its constant or its source input, in the table's
+/// order. apply() sets them in place without walking the table; applyImpactType uses it,
+/// and so do the loops that evaluate the model many times (solves, fits, Monte Carlo)
+/// with the table resolved before the loop.
+class FixedInputs {
+public:
+    explicit FixedInputs(ImpactType type)
+    {
+        const std::size_t t = static_cast<std::size_t>(type);
+        for (const PedestrianInputRule& r : pedestrianInputRules()) {
+            if (inputRole(r, type) != InputRole::Fixed)
+                continue;
+            const InputValueRule& v = r.value[t];
+            m_fixes[m_count++] = {
+                r.member, v.source ? findPedestrianInputRule(v.source)->member : nullptr, v.value};
+        }
+    }
+    void apply(PedestrianInputs& in) const noexcept
+    {
+        for (std::size_t i = 0; i < m_count; ++i) {
+            const Fix& f = m_fixes[i];
+            in.*f.member = f.source ? in.*f.source : f.value;
+        }
+    }
+
+private:
+    struct Fix {
+        double PedestrianInputs::*member = nullptr;
+        double PedestrianInputs::*source = nullptr; ///< null: the constant `value`
+        double value = 0.0;
+    };
+    std::array<Fix, kPedestrianInputCount> m_fixes{};
+    std::size_t m_count = 0;
+};
+
+/// The fixed inputs of `type`, resolved once per program.
+inline const FixedInputs& fixedInputs(ImpactType type)
+{
+    static const std::array<FixedInputs, 3> table{FixedInputs(ImpactType::Wrap),
+                                                  FixedInputs(ImpactType::ForwardProjection),
+                                                  FixedInputs(ImpactType::RiderVault)};
+    return table[static_cast<std::size_t>(type)];
+}
+
+/// cos(phi), sin(phi), cos(theta), sin(theta) as evaluatePedestrian takes them (model.cpp).
+void computeModelAngles(double phi, double theta, double& cphi, double& sphi, double& cth,
+                        double& sth) noexcept;
+
+/// The cosines and sines of the grade phi and the launch angle theta that evaluatePedestrian
+/// computes, kept between the evaluations of a solve: update() recomputes them only when phi
+/// or theta differ (to the bit) from the values they were computed for, so a root search
+/// over vc0 takes them once per solve instead of once per evaluation.
+struct ModelAngles {
+    double phi = 0.0, theta = 0.0; ///< the values cphi..sth belong to (when `set`)
+    double cphi = 0.0, sphi = 0.0, cth = 0.0, sth = 0.0;
+    bool set = false;
+    void update(const PedestrianInputs& in) noexcept
+    {
+        if (set && std::bit_cast<std::uint64_t>(in.phi) == std::bit_cast<std::uint64_t>(phi) &&
+            std::bit_cast<std::uint64_t>(in.theta) == std::bit_cast<std::uint64_t>(theta))
+            return;
+        phi = in.phi;
+        theta = in.theta;
+        computeModelAngles(phi, theta, cphi, sphi, cth, sth);
+        set = true;
+    }
+};
+
+/// evaluatePedestrian with the angles' cosines and sines given (`angles` updated for `in`).
+ModelStatus evaluatePedestrian(const PedestrianInputs& in, ImpactType type,
+                               const ModelAngles& angles, PedestrianOutputs& out) noexcept;
 
 /// A tie resolved to member pointers.
 struct ResolvedTie {

@@ -70,7 +70,7 @@ struct Cancelled {};
 class FitEngine {
 public:
     FitEngine(const PedestrianFitProblem& p, const PedestrianFitOptions& o)
-        : m_problem(p), m_options(o)
+        : m_problem(p), m_options(o), m_fixed(detail::fixedInputs(p.type))
     {
         if (const Diagnostics problems = checkFitProblem(p); !problems.empty())
             throw detail::reconstructionError(problems.front());
@@ -117,7 +117,8 @@ public:
         for (int k = 0; k < n(); ++k)
             in.*m_free[k] = toX(k, u[k]);
         detail::applyTies(in, m_ties);
-        return applyImpactType(in, m_problem.type);
+        m_fixed.apply(in);
+        return in;
     }
 
     /// Q at u; `violation` is the largest limit violation (quality units), 0 if none.
@@ -171,6 +172,7 @@ public:
 private:
     const PedestrianFitProblem& m_problem;
     const PedestrianFitOptions& m_options;
+    const detail::FixedInputs& m_fixed; ///< of m_problem.type
     std::vector<double PedestrianInputs::*> m_free;
     std::vector<double> m_lo, m_hi;
     std::vector<detail::ResolvedTie> m_ties;

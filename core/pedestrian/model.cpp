@@ -4,6 +4,7 @@
 #include "pedestrian/model.h"
 
 #include "diagnostics/text.h"
+#include "pedestrian/detail.h"
 #include "pedestrian/rules.h"
 
 #include <cmath>
@@ -43,18 +44,16 @@ ModelError::ModelError(const Diagnostic& d)
 
 PedestrianInputs applyImpactType(PedestrianInputs in, ImpactType type)
 {
-    const std::size_t t = static_cast<std::size_t>(type);
-    for (const PedestrianInputRule& r : pedestrianInputRules()) {
-        if (inputRole(r, type) != InputRole::Fixed)
-            continue;
-        const InputValueRule& v = r.value[t];
-        in.*r.member = v.source ? in.*findPedestrianInputRule(v.source)->member : v.value;
-    }
+    detail::fixedInputs(type).apply(in);
     return in;
 }
 
-ModelStatus evaluatePedestrian(const PedestrianInputs& in, ImpactType type,
-                               PedestrianOutputs& out) noexcept
+namespace {
+
+/// The model, with cos and sin of phi and theta given (computed by computeModelAngles).
+inline ModelStatus evaluateModel(const PedestrianInputs& in, ImpactType type, double cphi,
+                                 double sphi, double cth, double sth,
+                                 PedestrianOutputs& out) noexcept
 {
     const double g = in.g;
     if (!(g > 0.0) || !(in.h >= 0.0))
@@ -81,10 +80,6 @@ ModelStatus evaluatePedestrian(const PedestrianInputs& in, ImpactType type,
     }
 
     // Flight: parabola on a grade, no drag.
-    const double cphi = std::cos(in.phi);
-    const double sphi = std::sin(in.phi);
-    const double cth = std::cos(in.theta);
-    const double sth = std::sin(in.theta);
     const double vs = out.vp0 * sth;
     out.tR = (vs + std::sqrt(vs * vs + 2.0 * g * in.h * cphi)) / (g * cphi);
     out.R = out.vp0 * cth * out.tR - 0.5 * g * sphi * out.tR * out.tR;
@@ -121,6 +116,31 @@ ModelStatus evaluatePedestrian(const PedestrianInputs& in, ImpactType type,
         out.tc1 = out.s2 = out.tc = out.sc = out.d = 0.0;
     }
     return ModelStatus::Ok;
+}
+
+} // namespace
+
+void detail::computeModelAngles(double phi, double theta, double& cphi, double& sphi, double& cth,
+                                double& sth) noexcept
+{
+    cphi = std::cos(phi);
+    sphi = std::sin(phi);
+    cth = std::cos(theta);
+    sth = std::sin(theta);
+}
+
+ModelStatus evaluatePedestrian(const PedestrianInputs& in, ImpactType type,
+                               PedestrianOutputs& out) noexcept
+{
+    double cphi, sphi, cth, sth;
+    detail::computeModelAngles(in.phi, in.theta, cphi, sphi, cth, sth);
+    return evaluateModel(in, type, cphi, sphi, cth, sth, out);
+}
+
+ModelStatus detail::evaluatePedestrian(const PedestrianInputs& in, ImpactType type,
+                                       const ModelAngles& angles, PedestrianOutputs& out) noexcept
+{
+    return evaluateModel(in, type, angles.cphi, angles.sphi, angles.cth, angles.sth, out);
 }
 
 void validatePedestrianInputs(const PedestrianInputs& in, ImpactType type)

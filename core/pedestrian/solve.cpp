@@ -179,12 +179,15 @@ bool solveMonotone(PedestrianInputs& in, ImpactType type, double PedestrianInput
                    double PedestrianOutputs::*output, double target, double lo, double hi,
                    double& root, PedestrianOutputs& out, std::span<const SolveTie> ties) noexcept
 {
+    const detail::FixedInputs& fixed = detail::fixedInputs(type);
+    detail::ModelAngles angles;
     auto f = [&](double x, double& fx) {
         in.*unknown = x;
         for (const SolveTie& t : ties)
             in.*t.input = t.factor * (in.*t.source);
-        in = applyImpactType(in, type);
-        if (evaluatePedestrian(in, type, out) != ModelStatus::Ok)
+        fixed.apply(in);
+        angles.update(in);
+        if (detail::evaluatePedestrian(in, type, angles, out) != ModelStatus::Ok)
             return false;
         fx = out.*output - target;
         return true;
@@ -210,17 +213,20 @@ struct SolveWork {
     const PedestrianInputRule& unk;
     const PedestrianOutputRule& tgt;
     std::vector<detail::ResolvedTie> ties;
+    const detail::FixedInputs& fixed; ///< of problem.type
     PedestrianInputs work;
     PedestrianOutputs out;
     ModelStatus lastStatus = ModelStatus::Ok;
+    detail::ModelAngles angles;
 
     /// The target's residual at unknown = x; false where the model is undefined.
     bool eval(double x, double& fx)
     {
         work.*unk.member = x;
         detail::applyTies(work, ties);
-        work = applyImpactType(work, problem.type);
-        lastStatus = evaluatePedestrian(work, problem.type, out);
+        fixed.apply(work);
+        angles.update(work);
+        lastStatus = detail::evaluatePedestrian(work, problem.type, angles, out);
         if (lastStatus != ModelStatus::Ok)
             return false;
         fx = out.*tgt.member - problem.targetSI;
@@ -478,9 +484,11 @@ PedestrianSolveResult solvePedestrian(const PedestrianSolveProblem& problem)
                 *findPedestrianInputRule(problem.unknown),
                 *findPedestrianOutputRule(problem.target),
                 detail::resolveTies(problem.ties, "tie"),
+                detail::fixedInputs(problem.type),
                 applyImpactType(problem.inputs, problem.type),
                 {},
-                ModelStatus::Ok};
+                ModelStatus::Ok,
+                {}};
     const auto [lo, hi] = problem.bracket ? *problem.bracket : *w.unk.solveBracket;
     PedestrianSolveResult res = solveInBracket(w, lo, hi);
     if (res.statusDiagnostic)

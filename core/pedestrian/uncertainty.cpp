@@ -72,7 +72,8 @@ struct SampledInput {
 /// The quantity's evaluator, resolved once.
 class Evaluator {
 public:
-    explicit Evaluator(const PedestrianUncertaintyProblem& p) : m_problem(p)
+    explicit Evaluator(const PedestrianUncertaintyProblem& p)
+        : m_problem(p), m_fixed(detail::fixedInputs(p.type))
     {
         m_ties = detail::resolveTies(p.ties, "tie");
         const UncertaintyTarget& t = p.quantity;
@@ -105,7 +106,7 @@ public:
     Reason operator()(PedestrianInputs in, double target, double& value) const noexcept
     {
         detail::applyTies(in, m_ties);
-        in = applyImpactType(in, m_problem.type);
+        m_fixed.apply(in);
         PedestrianOutputs out;
         if (!solve()) {
             const ModelStatus s = evaluatePedestrian(in, m_problem.type, out);
@@ -149,6 +150,7 @@ public:
 
 private:
     const PedestrianUncertaintyProblem& m_problem;
+    const detail::FixedInputs& m_fixed; ///< of m_problem.type
     std::vector<detail::ResolvedTie> m_ties;
     double PedestrianInputs::*m_unknown = nullptr;
     double PedestrianOutputs::*m_output = nullptr;

@@ -13,6 +13,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <cstring>
 
 using namespace trajecta::core;
 using namespace trajecta::testing;
@@ -54,6 +55,8 @@ private slots:
     void bracketRestrictedToFeasiblePart();
     void badProblems();
     void solveMonotoneMatchesRobustSolve();
+    void solveMonotoneFollowsTheUnknown_data();
+    void solveMonotoneFollowsTheUnknown();
     void restSeparationPublished();
     void pointOfImpactFromEdr();
     void skidToImpact();
@@ -263,6 +266,48 @@ void TestPedestrianSolve::solveMonotoneMatchesRobustSolve()
     // Not bracketed: false, never a guess.
     QVERIFY(!solveMonotone(in, ImpactType::Wrap, &PedestrianInputs::vc0, &PedestrianOutputs::sp,
                            toSI(5000.0, "ft"), 0.5, 100.0, root, out));
+}
+
+void TestPedestrianSolve::solveMonotoneFollowsTheUnknown_data()
+{
+    QTest::addColumn<int>("type");
+    QTest::addColumn<QString>("unknown");
+    QTest::addColumn<double>("lo"); // bracket, SI
+    QTest::addColumn<double>("hi");
+    QTest::newRow("wrap, vc0") << int(ImpactType::Wrap) << "vc0" << 0.5 << 100.0;
+    QTest::newRow("wrap, theta") << int(ImpactType::Wrap) << "theta" << 0.0 << toSI(30.0, "deg");
+    QTest::newRow("wrap, phi") << int(ImpactType::Wrap) << "phi" << toSI(-5.0, "deg")
+                               << toSI(5.0, "deg");
+    QTest::newRow("rider vault, fp (mu = fp)") << int(ImpactType::RiderVault) << "fp" << 0.2 << 1.5;
+}
+
+void TestPedestrianSolve::solveMonotoneFollowsTheUnknown()
+{
+    // The solve resolves the impact type's fixed inputs and the angles' sines and cosines
+    // once and keeps them between evaluations: at the root the outputs must be the model's
+    // at the root's inputs, to the bit (stale angles or a stale mu = fp would differ).
+    QFETCH(int, type);
+    QFETCH(QString, unknown);
+    QFETCH(double, lo);
+    QFETCH(double, hi);
+    const ImpactType t = ImpactType(type);
+    const PedestrianInputInfo* ui = findPedestrianInput(unknown.toStdString());
+    QVERIFY(ui);
+    const PedestrianInputs truth = applyImpactType(arcCsiS8(), t);
+    const double target = evaluatePedestrianChecked(truth, t).sp;
+    PedestrianInputs in = truth;
+    in.*ui->member = 0.5 * (lo + hi);
+    double root = 0.0;
+    PedestrianOutputs out;
+    QVERIFY(solveMonotone(in, t, ui->member, &PedestrianOutputs::sp, target, lo, hi, root, out));
+    QCOMPARE(in.*ui->member, root);
+    QVERIFY2(
+        std::abs(root - truth.*ui->member) < 1e-8 * std::max(1.0, std::abs(root)),
+        qPrintable(QString("%1 vs %2").arg(root, 0, 'g', 12).arg(truth.*ui->member, 0, 'g', 12)));
+    const PedestrianOutputs fresh = evaluatePedestrianChecked(in, t);
+    QCOMPARE(applyImpactType(in, t).mu, in.mu);
+    for (const PedestrianOutputInfo& o : pedestrianOutputInfo())
+        QVERIFY2(std::memcmp(&(out.*o.member), &(fresh.*o.member), sizeof(double)) == 0, o.name);
 }
 
 void TestPedestrianSolve::restSeparationPublished()
