@@ -810,13 +810,14 @@ struct SearchScratch {
 // The provisional bins: chunk 0's extremes widened by their spread on each side, 65535
 // bins. Samples outside fall into the end bins; a search that lands there divides them
 // further (or, with kept columns, bins their samples one by one).
-std::array<Binning, kEdrOutputCount> pilotFromChunk(const ChunkTally& t)
+std::array<Binning, kEdrOutputCount> pilotFromChunk(const ChunkTally& t,
+                                                    std::size_t bins = kPilotBins)
 {
     std::array<Binning, kEdrOutputCount> binning;
     for (int j = 0; j < kEdrOutputCount; ++j) {
         const bool any = t.lo[j] <= t.hi[j]; // chunk 0 accepted a sample
         const double lo = any ? t.lo[j] : 0.0, w = any ? t.hi[j] - t.lo[j] : 0.0;
-        binning[j] = Binning(lo - w, 3.0 * w, kPilotBins);
+        binning[j] = Binning(lo - w, 3.0 * w, bins);
     }
     return binning;
 }
@@ -1224,12 +1225,13 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
     const std::size_t n = result.accepted;
     if (n == 0)
         return;
+    const std::size_t pilotBins = static_cast<std::size_t>(pilot[0].last) + 1;
     const std::array<std::size_t, 3> ranks = percentileRanks(n);
     std::vector<CoarseBin> coarseOf;
     std::array<RankBins, kEdrOutputCount> rb;
     std::array<std::array<int, 3>, kEdrOutputCount> slot{};
     const std::size_t coarse = static_cast<std::size_t>(std::max(bins, 1));
-    sc.flags.assign(kEdrOutputCount * kPilotBins, 0);
+    sc.flags.assign(kEdrOutputCount * pilotBins, 0);
     for (int j = 0; j < kEdrOutputCount; ++j) {
         std::size_t sub = 1;
         const Binning fine = fineBinning(result.outputs[j], bins, sub);
@@ -1244,15 +1246,15 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
             std::vector<std::uint32_t>& total = sc.counts[static_cast<std::size_t>(j)];
             for (unsigned u = 1; u < countThreads; ++u) {
                 const std::vector<std::uint32_t>& c = sc.counts[u * kEdrOutputCount + j];
-                for (std::size_t b = 0; b < kPilotBins; ++b)
+                for (std::size_t b = 0; b < pilotBins; ++b)
                     total[b] += c[b];
             }
             EdrDistribution& d = result.outputs[j];
             const CoarseBin& coarseBin = coarseOf[static_cast<std::size_t>(j)];
             d.histogram.counts.assign(coarse, 0);
-            std::uint8_t* flags = sc.flags.data() + j * kPilotBins;
+            std::uint8_t* flags = sc.flags.data() + j * pilotBins;
             const BinBounds bounds(pilot[j], d.min, d.max);
-            for (std::size_t b = 0; b < kPilotBins; ++b) {
+            for (std::size_t b = 0; b < pilotBins; ++b) {
                 if (total[b] == 0)
                     continue;
                 const auto [l, h] = bounds(b);
@@ -1284,7 +1286,7 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
         for (int j = 0; j < kEdrOutputCount; ++j) {
             Found& f = found[t * kEdrOutputCount + j];
             f.counts.assign(coarse, 0);
-            const std::uint8_t* flags = sc.flags.data() + j * kPilotBins;
+            const std::uint8_t* flags = sc.flags.data() + j * pilotBins;
             const std::uint16_t* idx = sc.bins[j].get();
             const double* x = kKeptColumnOf[j] >= 0 ? sc.values[kKeptColumnOf[j]].get() : nullptr;
             // First the flagged samples' numbers, eight flags tested with one branch
@@ -1369,9 +1371,12 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
         }
         sc.capacity = n;
     }
+    // Fewer provisional bins for fewer samples: the counts (4 bytes a bin, output and
+    // thread) were most of a 10^5-sample run's fixed cost; a bin then holds as many samples.
+    const std::size_t pilotBins = std::clamp<std::size_t>(n / 16, 1024, kPilotBins);
     sc.counts.resize(threads * kEdrOutputCount);
     for (auto& c : sc.counts)
-        c.assign(kPilotBins, 0);
+        c.assign(pilotBins, 0);
     sc.bestUx = kernel.bestU.x;
     sc.bestUy = kernel.bestU.y;
     sc.pdofOrigin = kernel.pdofOrigin;
@@ -1395,7 +1400,7 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
         BufferSink buffer{sc.first};
         const std::size_t end0 = std::min(n, EdrMonteCarlo::kChunk);
         tallies[0] = runChunk(kernel, s.seed, 0, 0, end0, buffer);
-        pilot = pilotFromChunk(tallies[0]);
+        pilot = pilotFromChunk(tallies[0], pilotBins);
         const auto c0 = countsOf(0);
         KeptSink sink{values, binCols, c0.data(), pilot.data(), kernel.isa, 0};
         for (std::size_t i = 0; i < sc.first.size(); i += kEdrOutputCount)
