@@ -1219,8 +1219,7 @@ struct BinBounds {
 // The summary of the kept columns (see above). `counts` are each thread's provisional
 // counts; `d` of each output holds its best estimate and extremes.
 void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
-                   const std::array<Binning, kEdrOutputCount>& pilot, int bins, unsigned threads,
-                   unsigned countThreads)
+                   const std::array<Binning, kEdrOutputCount>& pilot, int bins, unsigned threads)
 {
     const std::size_t n = result.accepted;
     if (n == 0)
@@ -1244,7 +1243,7 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
     onThreads(parts, [&](unsigned t) {
         for (int j = static_cast<int>(t); j < kEdrOutputCount; j += static_cast<int>(parts)) {
             std::vector<std::uint32_t>& total = sc.counts[static_cast<std::size_t>(j)];
-            for (unsigned u = 1; u < countThreads; ++u) {
+            for (unsigned u = 1; u < threads; ++u) {
                 const std::vector<std::uint32_t>& c = sc.counts[u * kEdrOutputCount + j];
                 for (std::size_t b = 0; b < pilotBins; ++b)
                     total[b] += c[b];
@@ -1425,7 +1424,7 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
         compact(tallies, col);
     startDistributions(result, kernel.own, range);
     if (!result.cancelled)
-        summariseKept(result, sc, pilot, s.bins, threads, threads);
+        summariseKept(result, sc, pilot, s.bins, threads);
     sc.kept = result.cancelled ? 0 : result.accepted;
 }
 
