@@ -59,6 +59,20 @@ struct VehicleSampler {
             k2 = inertia(rng, rejected) / m;
         r = {rx(rng, rejected), ry(rng, rejected)};
     }
+    /// True when k^2 differs from sample to sample.
+    bool k2Varies() const
+    {
+        if (macInnis)
+            return !length.constant() || !wheelbase.constant() || !factor.constant();
+        return !inertia.constant() || !mass.constant();
+    }
+};
+
+// A vehicle's inputs to k^2 in the blocked loop, kept from block to block (drawBlock).
+struct BlockVehicleColumns {
+    alignas(64) double length[kEdrBlock]; // or the yaw inertia
+    alignas(64) double wheelbase[kEdrBlock];
+    alignas(64) double factor[kEdrBlock];
 };
 
 double vehicleBestK2(const EdrSampledVehicle& v)
@@ -317,20 +331,25 @@ struct Kernel {
     // A block's inputs, the values draw() would give: `u` holds a whole block's uniforms
     // (n * perSample drawn, the rest finite leftovers) in the stream's order, sample i's
     // from u[i * perSample], one for each input that varies, in draw order. Whole blocks
-    // (edrDrawColumn), so that the loops vectorise without a remainder.
-    void drawBlock(const double* u, std::size_t n, EdrBlockInputs& in) const
+    // (edrDrawColumn), so that the loops vectorise without a remainder. The columns of
+    // constant inputs keep their values from block to block: they are filled in the first
+    // block of a chunk (`first`), and the corridor's, which it overwrites, in every block.
+    void drawBlock(const double* u, std::size_t n, EdrBlockInputs& in,
+                   BlockVehicleColumns (&vehicles)[2], bool first) const
     {
         const std::size_t stride = perSample;
         std::size_t slot = 0;
-        const auto column = [&](const Sampler& p, double* x, double offset = 0.0) {
+        const auto column = [&](const Sampler& p, double* x, double offset = 0.0,
+                                bool refill = false) {
             if (p.constant()) {
-                std::fill(x, x + kEdrBlock, p.base() - offset);
+                if (first || refill)
+                    std::fill(x, x + kEdrBlock, p.base() - offset);
                 return;
             }
             edrDrawColumn(isa, p.base(), p.width(), offset, u + slot++, stride, x);
         };
-        column(readL, in.l);
-        column(readT, in.t);
+        column(readL, in.l, 0.0, sampleCorridor);
+        column(readT, in.t, 0.0, sampleCorridor);
         if (sampleCorridor) {
             const double* ui = u + slot;
             slot += 2;
@@ -344,25 +363,27 @@ struct Kernel {
         column(yaw, in.yawD, yawBest);
         column(posX, in.rAx);
         column(posY, in.rAy);
-        double len[kEdrBlock], wb[kEdrBlock], f[kEdrBlock];
-        const auto vehicle = [&](const VehicleSampler& v, double* m, double* k2, double* rx,
-                                 double* ry) {
+        const auto vehicle = [&](const VehicleSampler& v, BlockVehicleColumns& c, double* m,
+                                 double* k2, double* rx, double* ry) {
             column(v.mass, m);
             if (v.macInnis) {
-                column(v.length, len);
-                column(v.wheelbase, wb);
-                column(v.factor, f);
-                edrMacInnisColumn(isa, EdrVehicle::kMacInnisCoefficient, len, wb, f, k2);
+                column(v.length, c.length);
+                column(v.wheelbase, c.wheelbase);
+                column(v.factor, c.factor);
+                if (first || v.k2Varies())
+                    edrMacInnisColumn(isa, EdrVehicle::kMacInnisCoefficient, c.length,
+                                      c.wheelbase, c.factor, k2);
             } else {
-                column(v.inertia, len);
-                for (std::size_t i = 0; i < kEdrBlock; ++i)
-                    k2[i] = len[i] / m[i];
+                column(v.inertia, c.length);
+                if (first || v.k2Varies())
+                    for (std::size_t i = 0; i < kEdrBlock; ++i)
+                        k2[i] = c.length[i] / m[i];
             }
             column(v.rx, rx);
             column(v.ry, ry);
         };
-        vehicle(ownV, in.m, in.k2, in.rx, in.ry);
-        vehicle(otherV, in.mO, in.k2O, in.rxO, in.ryO);
+        vehicle(ownV, vehicles[0], in.m, in.k2, in.rx, in.ry);
+        vehicle(otherV, vehicles[1], in.mO, in.k2O, in.rxO, in.ryO);
         column(theta, in.thetaD, thetaBest);
         column(eps, in.eps);
     }
@@ -522,6 +543,7 @@ ChunkTally runChunkBlocked(const Kernel& kernel, std::uint64_t seed, std::uint64
     EdrBlockInputs inputs{};
     EdrBlockOutputs outputs{};
     EdrBlockInputs* const in = &inputs;
+    BlockVehicleColumns vehicleColumns[2];
     EdrBlockOutputs* const out = &outputs;
     std::vector<double> u(kEdrBlock * k.perSample + 1); // + 1: never empty
     bool rejected[kEdrBlock] = {};
@@ -533,7 +555,7 @@ ChunkTally runChunkBlocked(const Kernel& kernel, std::uint64_t seed, std::uint64
         const std::size_t n = std::min(kEdrBlock, end - b);
         if (k.fixedDraws) {
             rng.fill(u.data(), n * k.perSample);
-            k.drawBlock(u.data(), n, *in);
+            k.drawBlock(u.data(), n, *in, vehicleColumns, b == begin);
         } else
             k.drawSamples(rng, n, *in, rejected);
         edrChainBlock(k.isa, k.block, *in, n, *out);

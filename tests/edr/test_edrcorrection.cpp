@@ -977,6 +977,9 @@ void TestEdrCorrection::monteCarloBlocksMatchReference_data()
     QTest::newRow("zero reading: every sample fails") << 3 << true;
     QTest::newRow("a normal input: drawn sample by sample into the blocks") << 4 << true;
     QTest::newRow("normals and truncated uniforms, far angles, corridor, cuts") << 5 << true;
+    // Constant inputs' columns are filled once a chunk; the corridor overwrites the
+    // readings' in every block, and a constant k^2 is computed once.
+    QTest::newRow("corridor on constant readings, constant measured inertia") << 6 << true;
 }
 
 void TestEdrCorrection::monteCarloBlocksMatchReference()
@@ -1023,6 +1026,13 @@ void TestEdrCorrection::monteCarloBlocksMatchReference()
     }
     if (variant == 4)
         in.restitution = EdrSampledValue::normal(0.15, 0.03);
+    if (variant == 6) {
+        in.sampleCorridor = true;
+        EdrSampledVehicle& v = in.vehicles[1];
+        v.macInnis = false;
+        v.yawInertia = EdrSampledValue::constant(v.mass.best * EdrVehicle::kMacInnisCoefficient *
+                                                 v.length.best * v.wheelbase.best);
+    }
     if (variant == 5) {
         // Normal draws take a varying count of random numbers (polar method, a spare kept
         // between samples); truncated ones are redrawn, and sometimes rejected.
