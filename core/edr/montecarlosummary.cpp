@@ -104,10 +104,46 @@ void blockExtremesBaseline(const double (&v)[5][kEdrBlock], double* lo, double* 
 }
 
 #if defined(TRAJECTA_EDR_X86)
+// The same with four accumulators of four lanes each for the minimum and the maximum (with
+// one, the loop waited on each minpd's latency), folded pairwise: the accumulators never
+// hold NaN (minpd(x, l) keeps l when x is NaN), so any order of folding gives the same
+// value, and the sign of a zero extreme is left to the caller (see the header).
+[[gnu::target("avx2")]] inline double foldMin(__m256d a)
+{
+    __m128d m = _mm_min_pd(_mm256_castpd256_pd128(a), _mm256_extractf128_pd(a, 1));
+    m = _mm_min_sd(m, _mm_unpackhi_pd(m, m));
+    return _mm_cvtsd_f64(m);
+}
+
+[[gnu::target("avx2")]] inline double foldMax(__m256d a)
+{
+    __m128d m = _mm_max_pd(_mm256_castpd256_pd128(a), _mm256_extractf128_pd(a, 1));
+    m = _mm_max_sd(m, _mm_unpackhi_pd(m, m));
+    return _mm_cvtsd_f64(m);
+}
+
 [[gnu::target("avx2")]] void blockExtremesAvx2(const double (&v)[5][kEdrBlock], double* lo,
                                                double* hi)
 {
-    blockExtremes(v, lo, hi);
+    for (int j = 0; j < 5; ++j) {
+        const double* x = v[j];
+        __m256d l0 = _mm256_set1_pd(lo[j]), l1 = l0, l2 = l0, l3 = l0;
+        __m256d h0 = _mm256_set1_pd(hi[j]), h1 = h0, h2 = h0, h3 = h0;
+        for (std::size_t i = 0; i < kEdrBlock; i += 16) {
+            const __m256d x0 = _mm256_load_pd(x + i), x1 = _mm256_load_pd(x + i + 4);
+            const __m256d x2 = _mm256_load_pd(x + i + 8), x3 = _mm256_load_pd(x + i + 12);
+            l0 = _mm256_min_pd(x0, l0); // x < l ? x : l
+            l1 = _mm256_min_pd(x1, l1);
+            l2 = _mm256_min_pd(x2, l2);
+            l3 = _mm256_min_pd(x3, l3);
+            h0 = _mm256_max_pd(x0, h0); // x > h ? x : h
+            h1 = _mm256_max_pd(x1, h1);
+            h2 = _mm256_max_pd(x2, h2);
+            h3 = _mm256_max_pd(x3, h3);
+        }
+        lo[j] = foldMin(_mm256_min_pd(_mm256_min_pd(l0, l1), _mm256_min_pd(l2, l3)));
+        hi[j] = foldMax(_mm256_max_pd(_mm256_max_pd(h0, h1), _mm256_max_pd(h2, h3)));
+    }
 }
 #endif
 
