@@ -130,8 +130,8 @@ void blockExtremesBaseline(const double (&v)[5][kEdrBlock], double* lo, double* 
         __m256d l0 = _mm256_set1_pd(lo[j]), l1 = l0, l2 = l0, l3 = l0;
         __m256d h0 = _mm256_set1_pd(hi[j]), h1 = h0, h2 = h0, h3 = h0;
         for (std::size_t i = 0; i < kEdrBlock; i += 16) {
-            const __m256d x0 = _mm256_load_pd(x + i), x1 = _mm256_load_pd(x + i + 4);
-            const __m256d x2 = _mm256_load_pd(x + i + 8), x3 = _mm256_load_pd(x + i + 12);
+            const __m256d x0 = _mm256_loadu_pd(x + i), x1 = _mm256_loadu_pd(x + i + 4);
+            const __m256d x2 = _mm256_loadu_pd(x + i + 8), x3 = _mm256_loadu_pd(x + i + 12);
             l0 = _mm256_min_pd(x0, l0); // x < l ? x : l
             l1 = _mm256_min_pd(x1, l1);
             l2 = _mm256_min_pd(x2, l2);
