@@ -1241,7 +1241,8 @@ struct BinBounds {
 // The summary of the kept columns (see above). `counts` are each thread's provisional
 // counts; `d` of each output holds its best estimate and extremes.
 void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
-                   const std::array<Binning, kEdrOutputCount>& pilot, int bins, unsigned threads)
+                   const std::array<Binning, kEdrOutputCount>& pilot, int bins, unsigned threads,
+                   EdrBlockIsa isa)
 {
     const std::size_t n = result.accepted;
     if (n == 0)
@@ -1293,6 +1294,34 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
             }
         }
     });
+    // The scan's test for each output (EdrScanPlan): the reported bins' edges in provisional
+    // bins, with a margin of two bins on each side; checked on the flagged bins themselves.
+    std::array<EdrScanPlan, kEdrOutputCount> plans;
+    for (int j = 0; j < kEdrOutputCount; ++j) {
+        EdrScanPlan& plan = plans[j];
+        const std::uint8_t* flags = sc.flags.data() + j * pilotBins;
+        plan.flags = flags;
+        const EdrDistribution& d = result.outputs[j];
+        const double spacing = (d.max - d.min) / static_cast<double>(coarse) * pilot[j].scale;
+        constexpr double kMargin = 2.0;
+        if (!(spacing > 8.0 * (1.0 + 2.0 * kMargin)) || !std::isfinite(spacing))
+            continue; // most bins would be candidates: every flag is loaded
+        plan = edrScanPlan((d.min - pilot[j].lo) * pilot[j].scale, spacing, kMargin);
+        plan.flags = flags;
+        for (int q = 0; q < 3; ++q)
+            plan.extra[q] = static_cast<std::uint16_t>(rb[j].bin[q]);
+        std::vector<std::uint16_t> flagged;
+        for (std::size_t b = 0; b < pilotBins; ++b)
+            if (flags[b])
+                flagged.push_back(static_cast<std::uint16_t>(b));
+        // Whole steps of the vectorised loop (its remainder loads every flag).
+        while (!flagged.empty() && flagged.size() % 16 != 0)
+            flagged.push_back(flagged.front());
+        plan.arithmetic = true;
+        std::vector<std::uint32_t> found;
+        edrFlaggedSamples(isa, flagged.data(), 0, flagged.size(), plan, found);
+        plan.arithmetic = found.size() == flagged.size();
+    }
     // The scan, the samples split between the threads.
     struct Found {
         std::vector<std::uint64_t> counts;
@@ -1310,25 +1339,12 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
             const std::uint8_t* flags = sc.flags.data() + j * pilotBins;
             const std::uint16_t* idx = sc.bins[j].get();
             const double* x = kKeptColumnOf[j] >= 0 ? sc.values[kKeptColumnOf[j]].get() : nullptr;
-            // First the flagged samples' numbers, eight flags tested with one branch
-            // (0.2 % of the samples are flagged for IPTM recorder A, and a branch per
-            // sample cost three times as much); then their values, whose loads miss the
-            // cache but no longer wait for each other.
+            // First the flagged samples' numbers (0.2 % of the samples for IPTM recorder
+            // A), then their values, whose loads miss the cache but no longer wait for each
+            // other.
             std::vector<std::uint32_t>& hits = f.hits;
             hits.clear();
-            std::size_t i = begin;
-            for (; i + 8 <= end; i += 8) {
-                const unsigned any = flags[idx[i]] | flags[idx[i + 1]] | flags[idx[i + 2]] |
-                                     flags[idx[i + 3]] | flags[idx[i + 4]] | flags[idx[i + 5]] |
-                                     flags[idx[i + 6]] | flags[idx[i + 7]];
-                if (any)
-                    for (std::size_t k = i; k < i + 8; ++k)
-                        if (flags[idx[k]])
-                            hits.push_back(static_cast<std::uint32_t>(k));
-            }
-            for (; i < end; ++i)
-                if (flags[idx[i]])
-                    hits.push_back(static_cast<std::uint32_t>(i));
+            edrFlaggedSamples(isa, idx, begin, end, plans[j], hits);
             for (const std::uint32_t k : hits) {
                 const std::uint8_t g = flags[idx[k]];
                 const double v = x ? x[k] : derived(j, k);
@@ -1446,7 +1462,7 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
         compact(tallies, col);
     startDistributions(result, kernel.own, range);
     if (!result.cancelled)
-        summariseKept(result, sc, pilot, s.bins, threads);
+        summariseKept(result, sc, pilot, s.bins, threads, kernel.isa);
     sc.kept = result.cancelled ? 0 : result.accepted;
 }
 

@@ -3,6 +3,9 @@
 
 #include "edr/montecarlosummary.h"
 
+#include <algorithm>
+#include <cmath>
+
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #define TRAJECTA_EDR_X86 1
@@ -147,7 +150,100 @@ void blockExtremesBaseline(const double (&v)[5][kEdrBlock], double* lo, double* 
 }
 #endif
 
+// The flagged samples eight at a time, eight flags tested with one branch: a few in a
+// thousand samples are flagged, and a branch per sample cost three times as much.
+void flaggedScalar(const std::uint16_t* idx, std::size_t begin, std::size_t end,
+                   const std::uint8_t* flags, std::vector<std::uint32_t>& hits)
+{
+    std::size_t i = begin;
+    for (; i + 8 <= end; i += 8) {
+        const unsigned any = flags[idx[i]] | flags[idx[i + 1]] | flags[idx[i + 2]] |
+                             flags[idx[i + 3]] | flags[idx[i + 4]] | flags[idx[i + 5]] |
+                             flags[idx[i + 6]] | flags[idx[i + 7]];
+        if (any)
+            for (std::size_t k = i; k < i + 8; ++k)
+                if (flags[idx[k]])
+                    hits.push_back(static_cast<std::uint32_t>(k));
+    }
+    for (; i < end; ++i)
+        if (flags[idx[i]])
+            hits.push_back(static_cast<std::uint32_t>(i));
+}
+
+#if defined(TRAJECTA_EDR_X86)
+// Sixteen samples a step, their bins tested by the plan's fixed-point phase (three
+// operations on sixteen 16-bit lanes) and the extra bins, one branch for the sixteen (a
+// percent or so are candidates); only the candidates' flags are loaded. The scalar loop's
+// two loads a sample were a tenth of a run.
+[[gnu::target("avx2")]] void flaggedAvx2(const std::uint16_t* idx, std::size_t begin,
+                                         std::size_t end, const EdrScanPlan& p,
+                                         std::vector<std::uint32_t>& hits)
+{
+    const __m256i mulHigh = _mm256_set1_epi16(static_cast<short>(p.mulHigh));
+    const __m256i mulLow = _mm256_set1_epi16(static_cast<short>(p.mulLow));
+    const __m256i offset = _mm256_set1_epi16(static_cast<short>(p.offset));
+    const __m256i last = _mm256_set1_epi16(static_cast<short>(p.window - 1));
+    const __m256i e0 = _mm256_set1_epi16(static_cast<short>(p.extra[0]));
+    const __m256i e1 = _mm256_set1_epi16(static_cast<short>(p.extra[1]));
+    const __m256i e2 = _mm256_set1_epi16(static_cast<short>(p.extra[2]));
+    std::size_t i = begin;
+    for (; i + 16 <= end; i += 16) {
+        const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + i));
+        const __m256i phase = _mm256_add_epi16(
+            _mm256_add_epi16(_mm256_mullo_epi16(b, mulHigh), _mm256_mulhi_epu16(b, mulLow)),
+            offset);
+        const __m256i near = _mm256_cmpeq_epi16(_mm256_min_epu16(phase, last), phase);
+        const __m256i extra = _mm256_or_si256(
+            _mm256_or_si256(_mm256_cmpeq_epi16(b, e0), _mm256_cmpeq_epi16(b, e1)),
+            _mm256_cmpeq_epi16(b, e2));
+        unsigned m = static_cast<unsigned>(_mm256_movemask_epi8(_mm256_or_si256(near, extra)));
+        while (m) { // two bits a lane
+            const std::size_t k = i + static_cast<unsigned>(__builtin_ctz(m)) / 2;
+            if (p.flags[idx[k]])
+                hits.push_back(static_cast<std::uint32_t>(k));
+            m &= m - 1;
+            m &= m - 1;
+        }
+    }
+    flaggedScalar(idx, i, end, p.flags, hits);
+}
+#endif
+
 } // namespace
+
+void edrFlaggedSamples(EdrBlockIsa isa, const std::uint16_t* idx, std::size_t begin,
+                       std::size_t end, const EdrScanPlan& plan,
+                       std::vector<std::uint32_t>& hits)
+{
+#if defined(TRAJECTA_EDR_X86)
+    if (isa == EdrBlockIsa::Avx2 && plan.arithmetic) {
+        flaggedAvx2(idx, begin, end, plan, hits);
+        return;
+    }
+#endif
+    (void)isa;
+    flaggedScalar(idx, begin, end, plan.flags, hits);
+}
+
+EdrScanPlan edrScanPlan(double origin, double spacing, double margin)
+{
+    EdrScanPlan p;
+    constexpr double k32 = 4294967296.0, k16 = 65536.0;
+    const double inverse = 1.0 / spacing; // < 1
+    const auto m = static_cast<std::uint32_t>(std::min(k32 - 1.0, std::round(inverse * k32)));
+    p.mulHigh = static_cast<std::uint16_t>(m >> 16);
+    p.mulLow = static_cast<std::uint16_t>(m & 0xffffu);
+    // The phase of bin 0 less the window's start, 1 - (1 + margin) / spacing.
+    double shift = -origin * inverse - (1.0 - (1.0 + margin) * inverse);
+    shift -= std::floor(shift);
+    const auto d = static_cast<std::uint32_t>(std::min(k32 - 1.0, shift * k32));
+    p.offset = static_cast<std::uint16_t>(d >> 16);
+    // The window, wider by three units of 2^-16 for the roundings: the product's rounding
+    // (half a unit at most over 65535 bins), its low half's carry and the truncations.
+    p.window = static_cast<std::uint16_t>(
+        std::min(k16 - 1.0, std::ceil((1.0 + 2.0 * margin) * inverse * k16) + 3.0));
+    return p;
+}
 
 void edrFineBins(EdrBlockIsa isa, const double* x, std::size_t n, double lo, double scale,
                  double last, std::uint16_t* idx, std::uint32_t* counts)

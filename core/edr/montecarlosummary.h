@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace trajecta::core {
 
@@ -32,6 +33,35 @@ namespace trajecta::core {
 /// and ++counts[idx[i]] (counts has last + 1 entries, zero-filled by the caller).
 void edrFineBins(EdrBlockIsa isa, const double* x, std::size_t n, double lo, double scale,
                  double last, std::uint16_t* idx, std::uint32_t* counts);
+
+/// Which fine bins the summary must read the samples of (flags[b] != 0), with a test a
+/// vectorised scan can apply to a bin without loading its flag. Most flagged bins straddle
+/// an edge of a reported bin, and those edges lie at fine-bin positions origin + k spacing:
+/// a bin b is a candidate when its phase (b - origin) / spacing, modulo 1, lies within a
+/// window around 0. In 16-bit fixed point (1 = 2^16): the phase less the window's start is
+/// (b mulHigh + ((b mulLow) >> 16) + offset) mod 2^16, with mulHigh 2^16 + mulLow =
+/// 2^32 / spacing, and b is a candidate when it is below `window`; or when b is one of
+/// `extra` (the percentiles' bins). The candidates' flags are then loaded. `arithmetic`
+/// says the test covers every flagged bin (the summary checks it by scanning the flagged
+/// bins themselves); without it the scan loads every sample's flag.
+struct EdrScanPlan {
+    const std::uint8_t* flags = nullptr;
+    std::uint16_t mulHigh = 0, mulLow = 0, offset = 0, window = 0;
+    std::uint16_t extra[3] = {0, 0, 0};
+    bool arithmetic = false;
+};
+
+/// The plan's fixed-point test for edges every `spacing` bins from bin `origin`, with
+/// `margin` bins on each side of an edge (spacing > 1 + 2 margin); `extra` and `flags` are
+/// left to the caller, and `arithmetic` false.
+EdrScanPlan edrScanPlan(double origin, double spacing, double margin);
+
+/// The samples i in [begin, end) whose bin idx[i] is flagged (plan.flags[idx[i]] != 0),
+/// appended to `hits` in order: with AVX2 through the plan's test where it is arithmetic,
+/// else by each sample's flag. The hits are the same with either.
+void edrFlaggedSamples(EdrBlockIsa isa, const std::uint16_t* idx, std::size_t begin,
+                       std::size_t end, const EdrScanPlan& plan,
+                       std::vector<std::uint32_t>& hits);
 
 /// The extremes of x[0, kEdrBlock) folded into lo[0..4] and hi[0..4] for the five output
 /// columns v[j], as lo = min(lo, x) sample by sample would: the same values, and so the

@@ -1114,6 +1114,7 @@ void TestEdrCorrection::monteCarloSummaryLoopsMatchScalar()
         want[i] = static_cast<std::uint16_t>(edrBinOf(x[i], lo, scale, last));
         ++wantCounts[want[i]];
     }
+    const std::vector<std::uint16_t> idxAll = want;
     QCOMPARE(int(want[0]), 0);    // NaN
     QCOMPARE(int(want[1]), 5119); // +inf
     for (EdrBlockIsa isa : {EdrBlockIsa::Baseline, EdrBlockIsa::Avx2}) {
@@ -1144,6 +1145,59 @@ void TestEdrCorrection::monteCarloSummaryLoopsMatchScalar()
             QCOMPARE(l[j], ls[j]);
             QCOMPARE(h[j], hs[j]);
         }
+    }
+    // The scan for flagged samples: the AVX2 loop's fixed-point test (edges every 37.5 bins
+    // from bin 11.25, two bins' margin, three extra bins) against a plain loop, on flags set
+    // near edges and at the extra bins, over lengths that leave remainders; and with the test off, every flag loaded. The test must pass the
+    // bins within the margin of an edge and few others.
+    EdrScanPlan plan = edrScanPlan(11.25, 37.5, 2.0);
+    plan.extra[0] = 77;
+    plan.extra[1] = 4000;
+    plan.extra[2] = 4000;
+    const auto phase = [](std::size_t b) {
+        const double t = (static_cast<double>(b) - 11.25) / 37.5;
+        return t - std::floor(t);
+    };
+    std::vector<std::uint8_t> flags(5120, 0);
+    for (std::size_t b = 0; b < 5120; ++b) {
+        const double f = phase(b);
+        const bool nearEdge = f <= 1.99 / 37.5 || f >= 1.0 - 2.99 / 37.5;
+        if ((nearEdge && b % 3 != 1) || b == 77 || b == 4000)
+            flags[b] = b == 4000 ? 6 : 1;
+    }
+    QVERIFY(flags[11] && flags[48] && !flags[30]);
+    if (edrBlockAvx2Available()) {
+        // Every bin flagged: the hits are the candidates, about 5 bins in 37.5.
+        std::vector<std::uint8_t> all(5120, 1);
+        std::vector<std::uint16_t> bins(5120);
+        for (std::size_t b = 0; b < bins.size(); ++b)
+            bins[b] = static_cast<std::uint16_t>(b);
+        EdrScanPlan p = plan;
+        p.flags = all.data();
+        p.arithmetic = true;
+        std::vector<std::uint32_t> candidates;
+        edrFlaggedSamples(EdrBlockIsa::Avx2, bins.data(), 0, bins.size(), p, candidates);
+        QVERIFY2(candidates.size() > 5120 * 5 / 38 && candidates.size() < 5120 * 7 / 38,
+                 std::to_string(candidates.size()).c_str());
+    }
+    for (std::size_t begin : {std::size_t(0), std::size_t(5)}) {
+        std::vector<std::uint32_t> want;
+        for (std::size_t i = begin; i < idxAll.size(); ++i)
+            if (flags[idxAll[i]])
+                want.push_back(static_cast<std::uint32_t>(i));
+        QVERIFY(want.size() > 20);
+        for (EdrBlockIsa isa : {EdrBlockIsa::Baseline, EdrBlockIsa::Avx2})
+            for (bool arithmetic : {false, true}) {
+                if (isa == EdrBlockIsa::Avx2 && !edrBlockAvx2Available())
+                    continue;
+                plan.flags = flags.data();
+                plan.arithmetic = arithmetic;
+                std::vector<std::uint32_t> hits{99}; // appended to
+                edrFlaggedSamples(isa, idxAll.data(), begin, idxAll.size(), plan, hits);
+                QCOMPARE(hits.front(), 99u);
+                hits.erase(hits.begin());
+                QVERIFY(hits == want);
+            }
     }
 }
 
