@@ -1261,8 +1261,28 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
     }
     const unsigned parts = std::clamp<unsigned>(
         static_cast<unsigned>(std::min<std::size_t>(threads, n / 65536)), 1, threads);
+    // The scan's test for each output (EdrScanPlan): the reported bins' edges in provisional
+    // bins, with a margin of two bins on each side. Where the edges are too close together
+    // for it, every bin is checked and every flag loaded.
+    std::array<EdrScanPlan, kEdrOutputCount> plans;
+    std::array<bool, kEdrOutputCount> planned{};
+    std::array<std::vector<std::uint16_t>, kEdrOutputCount> flagged; // each output's flagged bins
+    for (int j = 0; j < kEdrOutputCount; ++j) {
+        const EdrDistribution& d = result.outputs[j];
+        const double spacing = (d.max - d.min) / static_cast<double>(coarse) * pilot[j].scale;
+        constexpr double kMargin = 2.0;
+        planned[j] = spacing > 8.0 * (1.0 + 2.0 * kMargin) && std::isfinite(spacing) &&
+                     pilotBins >= 2;
+        if (planned[j])
+            plans[j] = edrScanPlan((d.min - pilot[j].lo) * pilot[j].scale, spacing, kMargin);
+        plans[j].flags = sc.flags.data() + j * pilotBins;
+    }
     // Each output's counts added up over the threads, and its bins sorted into those whose
     // count goes to one reported bin and those to scan; the outputs split between the threads.
+    // With a plan, only its candidates (and the end bins, which reach to the extremes) are
+    // checked one by one; each run of bins between them maps to one reported bin (the
+    // binning is monotonic and no edge lies within), which its first and last bins' bounds
+    // confirm, and adds its count there. A run that is not confirmed is checked bin by bin.
     onThreads(parts, [&](unsigned t) {
         for (int j = static_cast<int>(t); j < kEdrOutputCount; j += static_cast<int>(parts)) {
             std::vector<std::uint32_t>& total = sc.counts[static_cast<std::size_t>(j)];
@@ -1276,51 +1296,87 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
             d.histogram.counts.assign(coarse, 0);
             std::uint8_t* flags = sc.flags.data() + j * pilotBins;
             const BinBounds bounds(pilot[j], d.min, d.max);
-            for (std::size_t b = 0; b < pilotBins; ++b) {
+            const auto check = [&](std::size_t b) {
                 if (total[b] == 0)
-                    continue;
+                    return;
                 const auto [l, h] = bounds(b);
                 const std::size_t cl = coarseBin(l), ch = coarseBin(h);
                 if (cl == ch)
                     d.histogram.counts[cl] += total[b];
-                else
+                else {
                     flags[b] = kStraddles;
+                    flagged[j].push_back(static_cast<std::uint16_t>(b));
+                }
+            };
+            const auto checkRun = [&](std::size_t b0, std::size_t b1) { // [b0, b1)
+                std::uint64_t sum = 0;
+                for (std::size_t b = b0; b < b1; ++b)
+                    sum += total[b];
+                if (sum == 0)
+                    return;
+                std::size_t first = b0, last = b1 - 1;
+                while (total[first] == 0)
+                    ++first;
+                while (total[last] == 0)
+                    --last;
+                const std::size_t cl = coarseBin(bounds(first).first);
+                if (cl == coarseBin(bounds(last).second))
+                    d.histogram.counts[cl] += sum;
+                else
+                    for (std::size_t b = first; b <= last; ++b)
+                        check(b);
+            };
+            if (!planned[j])
+                for (std::size_t b = 0; b < pilotBins; ++b)
+                    check(b);
+            else {
+                // The bins around each edge, origin + k spacing, three bins to each side.
+                std::size_t run = 1;
+                check(0);
+                const double origin = (d.min - pilot[j].lo) * pilot[j].scale;
+                const double spacing = (d.max - d.min) / static_cast<double>(coarse) * pilot[j].scale;
+                const double top = static_cast<double>(pilotBins - 1);
+                for (std::size_t k = 0; k <= coarse; ++k) {
+                    const double at = origin + static_cast<double>(k) * spacing;
+                    const double from = std::clamp(std::floor(at) - 3.0, 1.0, top);
+                    const double to = std::clamp(std::floor(at) + 4.0, 1.0, top); // exclusive
+                    const auto b0 = std::max(run, static_cast<std::size_t>(from));
+                    const auto b1 = static_cast<std::size_t>(to);
+                    if (b0 >= b1)
+                        continue;
+                    checkRun(run, b0);
+                    for (std::size_t b = b0; b < b1; ++b)
+                        check(b);
+                    run = b1;
+                }
+                checkRun(run, pilotBins - 1);
+                check(pilotBins - 1);
             }
             rb[j] = locateRanks(total, ranks);
             for (int q = 0, s = -1; q < 3; ++q) {
                 s += q == 0 || rb[j].bin[q] != rb[j].bin[q - 1] ? 1 : 0;
                 slot[j][q] = s;
                 flags[rb[j].bin[q]] |= static_cast<std::uint8_t>(2u << s);
+                flagged[j].push_back(static_cast<std::uint16_t>(rb[j].bin[q]));
             }
         }
     });
-    // The scan's test for each output (EdrScanPlan): the reported bins' edges in provisional
-    // bins, with a margin of two bins on each side; checked on the flagged bins themselves.
-    std::array<EdrScanPlan, kEdrOutputCount> plans;
+    // The plans checked on the flagged bins themselves: the scan uses a plan only where its
+    // test passes every one.
     for (int j = 0; j < kEdrOutputCount; ++j) {
         EdrScanPlan& plan = plans[j];
-        const std::uint8_t* flags = sc.flags.data() + j * pilotBins;
-        plan.flags = flags;
-        const EdrDistribution& d = result.outputs[j];
-        const double spacing = (d.max - d.min) / static_cast<double>(coarse) * pilot[j].scale;
-        constexpr double kMargin = 2.0;
-        if (!(spacing > 8.0 * (1.0 + 2.0 * kMargin)) || !std::isfinite(spacing))
-            continue; // most bins would be candidates: every flag is loaded
-        plan = edrScanPlan((d.min - pilot[j].lo) * pilot[j].scale, spacing, kMargin);
-        plan.flags = flags;
+        if (!planned[j])
+            continue;
         for (int q = 0; q < 3; ++q)
             plan.extra[q] = static_cast<std::uint16_t>(rb[j].bin[q]);
-        std::vector<std::uint16_t> flagged;
-        for (std::size_t b = 0; b < pilotBins; ++b)
-            if (flags[b])
-                flagged.push_back(static_cast<std::uint16_t>(b));
+        std::vector<std::uint16_t>& bins = flagged[j];
         // Whole steps of the vectorised loop (its remainder loads every flag).
-        while (!flagged.empty() && flagged.size() % 16 != 0)
-            flagged.push_back(flagged.front());
+        while (!bins.empty() && bins.size() % 16 != 0)
+            bins.push_back(bins.front());
         plan.arithmetic = true;
         std::vector<std::uint32_t> found;
-        edrFlaggedSamples(isa, flagged.data(), 0, flagged.size(), plan, found);
-        plan.arithmetic = found.size() == flagged.size();
+        edrFlaggedSamples(isa, bins.data(), 0, bins.size(), plan, found);
+        plan.arithmetic = found.size() == bins.size();
     }
     // The scan, the samples split between the threads.
     struct Found {

@@ -51,6 +51,14 @@ struct EdrScanPlan {
     bool arithmetic = false;
 };
 
+/// The plan's test for bin b (its extra bins aside), as the vectorised scan computes it.
+[[gnu::always_inline]] inline bool edrScanCandidate(const EdrScanPlan& p, std::uint16_t b)
+{
+    const std::uint32_t x = b;
+    const auto phase = static_cast<std::uint16_t>(x * p.mulHigh + ((x * p.mulLow) >> 16) + p.offset);
+    return phase < p.window;
+}
+
 /// The plan's fixed-point test for edges every `spacing` bins from bin `origin`, with
 /// `margin` bins on each side of an edge (spacing > 1 + 2 margin); `extra` and `flags` are
 /// left to the caller, and `arithmetic` false.
