@@ -682,8 +682,8 @@ RankBins locateRanks(const std::vector<std::uint32_t>& fine,
                      const std::array<std::size_t, 3>& ranks)
 {
     RankBins rb;
+    std::size_t cum = 0, b = 0; // the ranks ascend: each search goes on from the last
     for (int q = 0; q < 3; ++q) {
-        std::size_t cum = 0, b = 0;
         while (cum + fine[b] <= ranks[q])
             cum += fine[b++];
         rb.bin[q] = b;
