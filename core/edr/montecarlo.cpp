@@ -328,17 +328,22 @@ struct Kernel {
         c.restitution = eps(rng, rejected);
         return !rejected;
     }
-    // A block's inputs, the values draw() would give: `u` holds a whole block's uniforms
-    // (n * perSample drawn, the rest finite leftovers) in the stream's order, sample i's
-    // from u[i * perSample], one for each input that varies, in draw order. Whole blocks
-    // (edrDrawColumn), so that the loops vectorise without a remainder. The columns of
-    // constant inputs keep their values from block to block: they are filled in the first
-    // block of a chunk (`first`), and the corridor's, which it overwrites, in every block.
-    void drawBlock(const double* u, std::size_t n, EdrBlockInputs& in,
+    // A block's inputs, the values draw() would give: a whole block's uniforms from the
+    // stream (RandomStream::fillColumns; kEdrBlock perSample of them, more than the n
+    // samples need in the last block of a chunk, whose stream is then done with), sample
+    // i's numbers i perSample on, one for each input that varies, in draw order, straight
+    // into the inputs' columns as (base + width u) - offset. `scratch` holds kEdrBlock
+    // perSample + 1 doubles. Whole blocks, so that the loops vectorise without a
+    // remainder. The columns of constant inputs keep their values from block to block:
+    // they are filled in the first block of a chunk (`first`), and the corridor's, which
+    // it overwrites, in every block.
+    void drawBlock(RandomStream& rng, double* scratch, std::size_t n, EdrBlockInputs& in,
                    BlockVehicleColumns (&vehicles)[2], bool first) const
     {
-        const std::size_t stride = perSample;
-        std::size_t slot = 0;
+        // The varying inputs' columns in slot order: at most 21 slots, one for each input
+        // and two for the corridor.
+        UniformColumn slots[21];
+        std::size_t count = 0;
         const auto column = [&](const Sampler& p, double* x, double offset = 0.0,
                                 bool refill = false) {
             if (p.constant()) {
@@ -346,46 +351,56 @@ struct Kernel {
                     std::fill(x, x + kEdrBlock, p.base() - offset);
                 return;
             }
-            edrDrawColumn(isa, p.base(), p.width(), offset, u + slot++, stride, x);
+            slots[count++] = {p.base(), p.width(), offset, x};
         };
+        // The corridor's uniforms as they are: (0 + 1 u) - 0 is u.
+        alignas(64) double corridorU[2][kEdrBlock];
         column(readL, in.l, 0.0, sampleCorridor);
         column(readT, in.t, 0.0, sampleCorridor);
         if (sampleCorridor) {
-            const double* ui = u + slot;
-            slot += 2;
-            for (std::size_t i = 0; i < n; ++i) {
-                const double l0 = corridor.lower(in.l[i]), l1 = corridor.upper(in.l[i]);
-                const double t0 = corridor.lower(in.t[i]), t1 = corridor.upper(in.t[i]);
-                in.l[i] = l0 + (l1 - l0) * ui[i * stride];
-                in.t[i] = t0 + (t1 - t0) * ui[i * stride + 1];
-            }
+            slots[count++] = {0.0, 1.0, 0.0, corridorU[0]};
+            slots[count++] = {0.0, 1.0, 0.0, corridorU[1]};
         }
         column(yaw, in.yawD, yawBest);
         column(posX, in.rAx);
         column(posY, in.rAy);
         const auto vehicle = [&](const VehicleSampler& v, BlockVehicleColumns& c, double* m,
-                                 double* k2, double* rx, double* ry) {
+                                 double* rx, double* ry) {
             column(v.mass, m);
             if (v.macInnis) {
                 column(v.length, c.length);
                 column(v.wheelbase, c.wheelbase);
                 column(v.factor, c.factor);
-                if (first || v.k2Varies())
-                    edrMacInnisColumn(isa, EdrVehicle::kMacInnisCoefficient, c.length,
-                                      c.wheelbase, c.factor, k2);
-            } else {
+            } else
                 column(v.inertia, c.length);
-                if (first || v.k2Varies())
-                    for (std::size_t i = 0; i < kEdrBlock; ++i)
-                        k2[i] = c.length[i] / m[i];
-            }
             column(v.rx, rx);
             column(v.ry, ry);
         };
-        vehicle(ownV, vehicles[0], in.m, in.k2, in.rx, in.ry);
-        vehicle(otherV, vehicles[1], in.mO, in.k2O, in.rxO, in.ryO);
+        vehicle(ownV, vehicles[0], in.m, in.rx, in.ry);
+        vehicle(otherV, vehicles[1], in.mO, in.rxO, in.ryO);
         column(theta, in.thetaD, thetaBest);
         column(eps, in.eps);
+        rng.fillColumns(slots, count, kEdrBlock, scratch); // count == perSample
+        if (sampleCorridor)
+            for (std::size_t i = 0; i < n; ++i) {
+                const double l0 = corridor.lower(in.l[i]), l1 = corridor.upper(in.l[i]);
+                const double t0 = corridor.lower(in.t[i]), t1 = corridor.upper(in.t[i]);
+                in.l[i] = l0 + (l1 - l0) * corridorU[0][i];
+                in.t[i] = t0 + (t1 - t0) * corridorU[1][i];
+            }
+        const auto k2Column = [&](const VehicleSampler& v, const BlockVehicleColumns& c,
+                                  const double* m, double* k2) {
+            if (!first && !v.k2Varies())
+                return;
+            if (v.macInnis)
+                edrMacInnisColumn(isa, EdrVehicle::kMacInnisCoefficient, c.length, c.wheelbase,
+                                  c.factor, k2);
+            else
+                for (std::size_t i = 0; i < kEdrBlock; ++i)
+                    k2[i] = c.length[i] / m[i];
+        };
+        k2Column(ownV, vehicles[0], in.m, in.k2);
+        k2Column(otherV, vehicles[1], in.mO, in.k2O);
     }
     // A block's inputs drawn sample by sample, in draw()'s order with its expressions, so
     // from the same random numbers: for normal or truncated inputs, whose draws take a
@@ -553,10 +568,9 @@ ChunkTally runChunkBlocked(const Kernel& kernel, std::uint64_t seed, std::uint64
     std::size_t failed = 0, cut = 0, accepted = 0;
     for (std::size_t b = begin; b < end; b += kEdrBlock) {
         const std::size_t n = std::min(kEdrBlock, end - b);
-        if (k.fixedDraws) {
-            rng.fill(u.data(), n * k.perSample);
-            k.drawBlock(u.data(), n, *in, vehicleColumns, b == begin);
-        } else
+        if (k.fixedDraws)
+            k.drawBlock(rng, u.data(), n, *in, vehicleColumns, b == begin);
+        else
             k.drawSamples(rng, n, *in, rejected);
         edrChainBlock(k.isa, k.block, *in, n, *out);
         if (!k.fixedDraws)

@@ -187,14 +187,6 @@ void chainBaseline(const EdrBlockConstants& k, const EdrBlockInputs& __restrict 
 }
 #endif
 
-[[gnu::always_inline]] inline void drawColumn(double base, double width, double offset,
-                                              const double* __restrict u, std::size_t stride,
-                                              double* __restrict x)
-{
-    for (std::size_t i = 0; i < kEdrBlock; ++i)
-        x[i] = (base + width * u[i * stride]) - offset;
-}
-
 [[gnu::always_inline]] inline void macInnisColumn(double c, const double* __restrict l,
                                                   const double* __restrict wb,
                                                   const double* __restrict f, double* __restrict k2)
@@ -203,24 +195,12 @@ void chainBaseline(const EdrBlockConstants& k, const EdrBlockInputs& __restrict 
         k2[i] = c * l[i] * wb[i] * f[i];
 }
 
-void drawColumnBaseline(double base, double width, double offset, const double* u,
-                        std::size_t stride, double* x)
-{
-    drawColumn(base, width, offset, u, stride, x);
-}
-
 void macInnisBaseline(double c, const double* l, const double* wb, const double* f, double* k2)
 {
     macInnisColumn(c, l, wb, f, k2);
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
-[[gnu::target("avx2")]] void drawColumnAvx2(double base, double width, double offset,
-                                            const double* u, std::size_t stride, double* x)
-{
-    drawColumn(base, width, offset, u, stride, x);
-}
-
 [[gnu::target("avx2")]] void macInnisAvx2(double c, const double* l, const double* wb,
                                           const double* f, double* k2)
 {
@@ -229,18 +209,6 @@ void macInnisBaseline(double c, const double* l, const double* wb, const double*
 #endif
 
 } // namespace
-
-void edrDrawColumn(EdrBlockIsa isa, double base, double width, double offset, const double* u,
-                   std::size_t stride, double* x)
-{
-#if defined(__x86_64__) && defined(__GNUC__)
-    if (isa == EdrBlockIsa::Avx2) {
-        drawColumnAvx2(base, width, offset, u, stride, x);
-        return;
-    }
-#endif
-    drawColumnBaseline(base, width, offset, u, stride, x);
-}
 
 void edrMacInnisColumn(EdrBlockIsa isa, double c, const double* l, const double* wb,
                        const double* f, double* k2)

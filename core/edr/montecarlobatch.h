@@ -64,10 +64,6 @@ enum class EdrBlockIsa { Baseline, Avx2 };
 /// True when this processor runs the AVX2 version.
 bool edrBlockAvx2Available();
 
-/// A block's values of a uniform input, x[i] = (base + width u[i stride]) - offset for
-/// the whole block (the Sampler's draw, less the best estimate for an angle).
-void edrDrawColumn(EdrBlockIsa isa, double base, double width, double offset, const double* u,
-                   std::size_t stride, double* x);
 /// A block's MacInnis k^2 = c l wb f, multiplied in that order.
 void edrMacInnisColumn(EdrBlockIsa isa, double c, const double* l, const double* wb,
                        const double* f, double* k2);

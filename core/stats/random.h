@@ -72,6 +72,21 @@ enum class XoshiroIsa { Scalar, Avx2, Avx512 };
 /// 4): out[4 i + l] = g[l].next(). `isa` must be one this processor runs
 /// (xoshiroIsaAvailable); the numbers are the same bits with each.
 void xoshiroFillLanes(Xoshiro256Plus (&g)[4], double* out, std::size_t n, XoshiroIsa isa);
+/// One column of uniform draws: x[i] = (base + width u) - offset, u the number of sample i
+/// in this column's slot (xoshiroFillColumns), the arithmetic in that order. The offset
+/// (0 for a plain draw) is for a draw about a reference value, an angle less its best
+/// estimate.
+struct UniformColumn {
+    double base, width, offset;
+    double* x;
+};
+/// The lanes' next `samples` x `stride` numbers (a multiple of 4), taken sample by sample
+/// (number i stride + s is sample i's in slot s), as columns: columns[s].x[i] for
+/// i < samples, s < stride. The same numbers as xoshiroFillLanes, and the same bits with
+/// each version. `scratch` holds samples stride + 1 doubles (the vector version reads one
+/// past the numbers).
+void xoshiroFillColumns(Xoshiro256Plus (&g)[4], const UniformColumn* columns, std::size_t stride,
+                        std::size_t samples, double* scratch, XoshiroIsa isa);
 /// True when this processor runs that version.
 bool xoshiroIsaAvailable(XoshiroIsa isa);
 /// The fastest version this processor runs.
@@ -124,6 +139,12 @@ public:
             out[i] = m_buf[i];
         m_pos = n;
     }
+    /// The next samples x stride uniforms, the numbers of fill(), as columns of draws
+    /// (UniformColumn): sample i's number in slot s, i stride + s, gives columns[s].x[i].
+    /// Straight from the lanes when the buffer is used up and the count a multiple of four
+    /// (xoshiroFillColumns), else through fill(). `scratch`: samples stride + 1 doubles.
+    void fillColumns(const UniformColumn* columns, std::size_t stride, std::size_t samples,
+                     double* scratch);
     /// Uniform on [lo, hi) (lo + (hi - lo) u).
     [[gnu::always_inline]] double uniform(double lo, double hi)
     {

@@ -90,6 +90,7 @@ class TestStats : public QObject {
 private slots:
     void generatorPinned();
     void seedingRule();
+    void fillColumnsIsFill();
     void normalPinned();
     void moments();
     void samplerFromQuantity_data();
@@ -186,6 +187,85 @@ void TestStats::seedingRule()
     const double first = a.uniform();
     QVERIFY(first != b.uniform());
     QCOMPARE(again.uniform(), first);
+}
+
+void TestStats::fillColumnsIsFill()
+{
+    // Uniforms drawn straight into columns (x = (base + width u) - offset, sample i's number
+    // in slot s being i stride + s) are fill()'s numbers with that arithmetic, bit for bit,
+    // with every version: any stride (groups of four slots and the last three, two or one),
+    // widths whose 2^-53 multiple is not exact (then u is kept) or is, -0 and NaN ones,
+    // offsets +0 (not subtracted), -0 (subtracted: -0 - -0 is +0) and others, and the
+    // stream left where fill() leaves it.
+    const double tiny = 0x1.0p-1060; // width 2^-53 would be subnormal, inexact
+    for (XoshiroIsa isa : {XoshiroIsa::Scalar, XoshiroIsa::Avx2, XoshiroIsa::Avx512}) {
+        if (!xoshiroIsaAvailable(isa))
+            continue;
+        for (std::size_t stride : {1, 2, 3, 4, 5, 6, 7, 8, 9, 11, 15, 21, 32, 33}) {
+            for (int kind = 0; kind < 3; ++kind) {
+                const std::size_t samples = 12;
+                std::vector<std::vector<double>> x(stride, std::vector<double>(samples));
+                std::vector<UniformColumn> c(stride);
+                for (std::size_t s = 0; s < stride; ++s) {
+                    double w = 0.1 * double(s + 1) - 0.35; // negative ones too
+                    double base = 1.0 + double(s) / 3.0, offset = s % 3 == 1 ? 0.7 : 0.0;
+                    if (kind == 1 && s == stride / 2)
+                        w = s % 2 ? tiny : std::nan("");
+                    if (kind == 2 && s == 0) {
+                        w = -0.0;
+                        base = -0.0; // x = -0 before the offset
+                        offset = stride % 2 ? -0.0 : 0.0;
+                    }
+                    c[s] = {base, w, offset, x[s].data()};
+                }
+                Xoshiro256Plus g[4], one[4];
+                for (std::uint64_t l = 0; l < 4; ++l) {
+                    std::uint64_t z = 3 ^ (l * 0xd1342543de82ef95ULL + stride);
+                    for (auto& w : g[l].s)
+                        w = splitmix64(z);
+                    one[l] = g[l];
+                }
+                std::vector<double> scratch(samples * stride + 1);
+                for (int round = 0; round < 2; ++round) {
+                    xoshiroFillColumns(g, c.data(), stride, samples, scratch.data(), isa);
+                    std::vector<double> u(samples * stride);
+                    xoshiroFillLanes(one, u.data(), u.size(), XoshiroIsa::Scalar);
+                    for (std::size_t i = 0; i < samples; ++i)
+                        for (std::size_t s = 0; s < stride; ++s) {
+                            const double want =
+                                (c[s].base + c[s].width * u[i * stride + s]) - c[s].offset;
+                            if (std::memcmp(&x[s][i], &want, sizeof want) != 0)
+                                QFAIL(qPrintable(QString("version %1, stride %2, kind %3: sample "
+                                                         "%4, slot %5 differs")
+                                                     .arg(int(isa))
+                                                     .arg(stride)
+                                                     .arg(kind)
+                                                     .arg(i)
+                                                     .arg(s)));
+                        }
+                }
+                for (int l = 0; l < 4; ++l)
+                    QCOMPARE(g[l].nextBits(), one[l].nextBits());
+            }
+        }
+    }
+    // A stream part way through a buffer goes through fill(); then straight from the lanes.
+    RandomStream r(5, 1), byFill(5, 1);
+    QCOMPARE(r.uniform(), byFill.uniform());
+    const std::size_t stride = 9, samples = 128;
+    std::vector<std::vector<double>> x(stride, std::vector<double>(samples));
+    std::vector<UniformColumn> c(stride);
+    for (std::size_t s = 0; s < stride; ++s)
+        c[s] = {-2.0 + double(s), 0.25 + double(s), s == 4 ? 1.5 : 0.0, x[s].data()};
+    std::vector<double> scratch(samples * stride + 1), u(samples * stride);
+    for (int round = 0; round < 3; ++round) {
+        r.fillColumns(c.data(), stride, round == 1 ? 124 : samples, scratch.data());
+        byFill.fill(u.data(), (round == 1 ? 124 : samples) * stride);
+        for (std::size_t i = 0; i < (round == 1 ? 124 : samples); ++i)
+            for (std::size_t s = 0; s < stride; ++s)
+                QCOMPARE(x[s][i], (c[s].base + c[s].width * u[i * stride + s]) - c[s].offset);
+    }
+    QCOMPARE(r.uniform(), byFill.uniform());
 }
 
 void TestStats::normalPinned()
