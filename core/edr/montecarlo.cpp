@@ -20,6 +20,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <latch>
 #include <thread>
 
 #if defined(__SSE2__)
@@ -733,16 +734,22 @@ unsigned threadCount(unsigned requested, std::size_t chunks)
 
 // One pass over the samples: every chunk from `first` on, on `threads` threads,
 // `work(thread, chunk, begin, end)`; progress is reported as done0 + share * (fraction of
-// this pass). False when the progress callback cancelled.
-template <class Work>
+// this pass). `prologue(thread)` runs on each thread before its first chunk. False when the
+// progress callback cancelled.
+struct NoPrologue {
+    void operator()(unsigned) const {}
+};
+
+template <class Work, class Prologue = NoPrologue>
 bool sweep(std::size_t n, unsigned threads, const EdrMonteCarloSettings& s, double done0,
-           double share, Work&& work, std::size_t first = 0)
+           double share, Work&& work, std::size_t first = 0, Prologue&& prologue = {})
 {
     const std::size_t chunks = (n + EdrMonteCarlo::kChunk - 1) / EdrMonteCarlo::kChunk;
     const std::size_t total = n - std::min(n, first * EdrMonteCarlo::kChunk);
     std::atomic<std::size_t> next{first}, done{0};
     std::atomic<bool> cancel{false};
     const auto worker = [&](unsigned thread) {
+        prologue(thread);
         for (;;) {
             const std::size_t chunk = next.fetch_add(1);
             if (chunk >= chunks || cancel.load(std::memory_order_relaxed))
@@ -1135,7 +1142,7 @@ template <class T> void streamCopy(T* __restrict dst, const T* __restrict src, s
         dst[i] = src[i];
 }
 
-// Chunk 0's accepted outputs, kept until the provisional bins are known.
+// The first chunks' accepted outputs, kept until the provisional bins are known.
 struct BufferSink {
     std::vector<double>& v;
     void operator()(const double* x) { v.insert(v.end(), x, x + kEdrOutputCount); }
@@ -1216,7 +1223,7 @@ struct EdrMonteCarlo::Scratch {
     std::size_t capacity = 0;
     std::vector<std::vector<std::uint32_t>> counts; // [thread * outputs + output][bin]
     std::vector<std::uint8_t> flags;                // [output * bins + bin]
-    std::vector<double> first;                      // chunk 0's outputs
+    std::vector<std::vector<double>> first;         // the first chunks' outputs, a thread each
     std::size_t kept = 0;                           // accepted samples of the last run
     double bestUx = 1.0, bestUy = 0.0, pdofOrigin = 0.0;
 };
@@ -1500,31 +1507,51 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
         return c;
     };
     std::vector<ChunkTally> tallies(chunks);
-    std::array<Binning, kEdrOutputCount> pilot{};
+    // Each thread's copy of the provisional bins (the same bins: each computes them from
+    // chunk 0), so that no thread waits for another to write them.
+    std::vector<std::array<Binning, kEdrOutputCount>> pilots(threads);
     if (n > 0) {
-        // Chunk 0 first: its extremes set the provisional bins.
-        sc.first.clear();
-        BufferSink buffer{sc.first};
-        const std::size_t end0 = std::min(n, EdrMonteCarlo::kChunk);
-        tallies[0] = runChunk(kernel, s.seed, 0, 0, end0, buffer);
-        pilot = pilotFromChunk(tallies[0], pilotBins);
-        const auto c0 = countsOf(0);
-        KeptSink sink{values, binCols, c0.data(), pilot.data(), kernel.isa, 0};
-        for (std::size_t i = 0; i < sc.first.size(); i += kEdrOutputCount)
-            sink(sc.first.data() + i);
-        const double done0 = static_cast<double>(end0) / static_cast<double>(n);
-        result.cancelled = s.progress && !s.progress(done0);
-        if (!result.cancelled && chunks > 1)
-            result.cancelled = !sweep(
-                n, threads, s, done0, 1.0 - done0,
-                [&](unsigned t, std::size_t chunk, std::size_t b, std::size_t e) {
-                    const auto c = countsOf(t);
-                    KeptSink ks{values, binCols, c.data(), pilot.data(), kernel.isa, b};
-                    tallies[chunk] = runChunk(kernel, s.seed, chunk, b, e, ks);
-                    ks.finish();
-                },
-                1);
+        // The first chunk of each thread is drawn into a buffer, side by side: chunk 0's
+        // extremes set the provisional bins, and the threads wait for it; then each bins
+        // its buffer and goes on to the other chunks (one chunk drawn on its own had left
+        // the other threads idle).
+        sc.first.resize(threads);
+        std::latch drawn(static_cast<std::ptrdiff_t>(threads)); // threads <= chunks
+        const auto firstChunk = [&](unsigned t) {
+            const std::size_t b = t * EdrMonteCarlo::kChunk;
+            const std::size_t e = std::min(n, b + EdrMonteCarlo::kChunk);
+            std::vector<double>& buffer = sc.first[t];
+            buffer.clear();
+            BufferSink sink{buffer};
+            tallies[t] = runChunk(kernel, s.seed, t, b, e, sink);
+            drawn.arrive_and_wait();
+            pilots[t] = pilotFromChunk(tallies[0], pilotBins);
+            const auto c = countsOf(t);
+            KeptSink ks{values, binCols, c.data(), pilots[t].data(), kernel.isa, b};
+            alignas(64) double block[kEdrOutputCount][kEdrBlock];
+            const std::size_t m = buffer.size() / kEdrOutputCount;
+            for (std::size_t i = 0; i < m; i += kEdrBlock) {
+                const std::size_t k = std::min(kEdrBlock, m - i);
+                for (std::size_t r = 0; r < k; ++r)
+                    for (int j = 0; j < kEdrOutputCount; ++j)
+                        block[j][r] = buffer[(i + r) * kEdrOutputCount + j];
+                ks.block(block, k);
+            }
+            ks.finish();
+        };
+        const double done0 =
+            static_cast<double>(std::min(n, threads * EdrMonteCarlo::kChunk)) / static_cast<double>(n);
+        result.cancelled = !sweep(
+            n, threads, s, done0, 1.0 - done0,
+            [&](unsigned t, std::size_t chunk, std::size_t b, std::size_t e) {
+                const auto c = countsOf(t);
+                KeptSink ks{values, binCols, c.data(), pilots[t].data(), kernel.isa, b};
+                tallies[chunk] = runChunk(kernel, s.seed, chunk, b, e, ks);
+                ks.finish();
+            },
+            threads, firstChunk);
     }
+    const std::array<Binning, kEdrOutputCount> pilot = pilots[0];
     const auto range = addTallies(result, tallies);
     for (double* col : values)
         compact(tallies, col);
