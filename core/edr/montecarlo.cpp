@@ -393,7 +393,11 @@ struct Kernel {
                                   const double* m, double* k2) {
             if (!first && !v.k2Varies())
                 return;
-            if (v.macInnis)
+            if (v.macInnis && v.length.constant() && v.wheelbase.constant())
+                edrScaledColumn(isa,
+                                EdrVehicle::kMacInnisCoefficient * c.length[0] * c.wheelbase[0],
+                                c.factor, k2); // ((c l) wb) f: the constants' product once
+            else if (v.macInnis)
                 edrMacInnisColumn(isa, EdrVehicle::kMacInnisCoefficient, c.length, c.wheelbase,
                                   c.factor, k2);
             else

@@ -195,9 +195,21 @@ void chainBaseline(const EdrBlockConstants& k, const EdrBlockInputs& __restrict 
         k2[i] = c * l[i] * wb[i] * f[i];
 }
 
+[[gnu::always_inline]] inline void scaledColumn(double k, const double* __restrict f,
+                                                double* __restrict out)
+{
+    for (std::size_t i = 0; i < kEdrBlock; ++i)
+        out[i] = k * f[i];
+}
+
 void macInnisBaseline(double c, const double* l, const double* wb, const double* f, double* k2)
 {
     macInnisColumn(c, l, wb, f, k2);
+}
+
+void scaledBaseline(double k, const double* f, double* out)
+{
+    scaledColumn(k, f, out);
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -205,6 +217,11 @@ void macInnisBaseline(double c, const double* l, const double* wb, const double*
                                           const double* f, double* k2)
 {
     macInnisColumn(c, l, wb, f, k2);
+}
+
+[[gnu::target("avx2")]] void scaledAvx2(double k, const double* f, double* out)
+{
+    scaledColumn(k, f, out);
 }
 #endif
 
@@ -220,6 +237,17 @@ void edrMacInnisColumn(EdrBlockIsa isa, double c, const double* l, const double*
     }
 #endif
     macInnisBaseline(c, l, wb, f, k2);
+}
+
+void edrScaledColumn(EdrBlockIsa isa, double k, const double* f, double* out)
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (isa == EdrBlockIsa::Avx2) {
+        scaledAvx2(k, f, out);
+        return;
+    }
+#endif
+    scaledBaseline(k, f, out);
 }
 
 bool edrBlockAvx2Available()

@@ -67,6 +67,9 @@ bool edrBlockAvx2Available();
 /// A block's MacInnis k^2 = c l wb f, multiplied in that order.
 void edrMacInnisColumn(EdrBlockIsa isa, double c, const double* l, const double* wb,
                        const double* f, double* k2);
+/// A block's out = k f: a MacInnis k^2 whose length and wheelbase are constant, with
+/// k = (c l) wb, the product of edrMacInnisColumn in its order.
+void edrScaledColumn(EdrBlockIsa isa, double k, const double* f, double* out);
 
 /// The chain over samples [0, n) of a block (n <= kEdrBlock).
 void edrChainBlock(EdrBlockIsa isa, const EdrBlockConstants& k, const EdrBlockInputs& in,
