@@ -1146,10 +1146,25 @@ template <class T> void streamCopy(T* __restrict dst, const T* __restrict src, s
         dst[i] = src[i];
 }
 
-// The first chunks' accepted outputs, kept until the provisional bins are known.
-struct BufferSink {
-    std::vector<double>& v;
-    void operator()(const double* x) { v.insert(v.end(), x, x + kEdrOutputCount); }
+// The first chunks' kept columns, written before the provisional bins are known, with
+// plain stores: they are read back at once to be binned.
+struct ValueSink {
+    double* const* values; // kKeptColumns
+    std::size_t w;
+    void operator()(const double* x)
+    {
+        for (int j = 0; j < kEdrOutputCount; ++j)
+            if (kKeptColumnOf[j] >= 0)
+                values[kKeptColumnOf[j]][w] = x[j];
+        ++w;
+    }
+    void block(const double (&v)[kEdrOutputCount][kEdrBlock], std::size_t n)
+    {
+        for (int j = 0; j < kEdrOutputCount; ++j)
+            if (kKeptColumnOf[j] >= 0)
+                std::copy(v[j], v[j] + n, values[kKeptColumnOf[j]] + w);
+        w += n;
+    }
 };
 
 // Writes each accepted sample's kept columns and provisional bins from `w` on, and counts
@@ -1161,10 +1176,11 @@ struct KeptSink {
     const Binning* pilot;         // kEdrOutputCount
     EdrBlockIsa isa;
     std::size_t w;
+    bool writeValues = true; // false: the values are in the columns already (ValueSink)
     [[gnu::always_inline]] void operator()(const double* v)
     {
         for (int j = 0; j < kEdrOutputCount; ++j) {
-            if (kKeptColumnOf[j] >= 0)
+            if (kKeptColumnOf[j] >= 0 && writeValues)
                 values[kKeptColumnOf[j]][w] = v[j];
             const std::size_t b = pilot[j](v[j]);
             bins[j][w] = static_cast<std::uint16_t>(b);
@@ -1177,7 +1193,7 @@ struct KeptSink {
     {
         alignas(64) std::uint16_t idx[kEdrBlock];
         for (int j = 0; j < kEdrOutputCount; ++j) {
-            if (kKeptColumnOf[j] >= 0)
+            if (kKeptColumnOf[j] >= 0 && writeValues)
                 streamCopy(values[kKeptColumnOf[j]] + w, v[j], n);
             const Binning& p = pilot[j];
             edrFineBins(isa, v[j], n, p.lo, p.scale, p.last, idx, counts[j]);
@@ -1227,7 +1243,6 @@ struct EdrMonteCarlo::Scratch {
     std::size_t capacity = 0;
     std::vector<std::vector<std::uint32_t>> counts; // [thread * outputs + output][bin]
     std::vector<std::uint8_t> flags;                // [output * bins + bin]
-    std::vector<std::vector<double>> first;         // the first chunks' outputs, a thread each
     std::size_t kept = 0;                           // accepted samples of the last run
     double bestUx = 1.0, bestUy = 0.0, pdofOrigin = 0.0;
 };
@@ -1515,30 +1530,32 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
     // chunk 0), so that no thread waits for another to write them.
     std::vector<std::array<Binning, kEdrOutputCount>> pilots(threads);
     if (n > 0) {
-        // The first chunk of each thread is drawn into a buffer, side by side: chunk 0's
-        // extremes set the provisional bins, and the threads wait for it; then each bins
-        // its buffer and goes on to the other chunks (one chunk drawn on its own had left
-        // the other threads idle).
-        sc.first.resize(threads);
+        // The first chunk of each thread is drawn side by side, its kept columns written:
+        // chunk 0's extremes set the provisional bins, and the threads wait for it; then
+        // each bins its chunk from its columns (dv_cg and the PDOF derived, the same bits)
+        // and goes on to the other chunks (chunk 0 drawn alone had left the other threads
+        // idle).
         std::latch drawn(static_cast<std::ptrdiff_t>(threads)); // threads <= chunks
+        const DerivedOutputs derived{values[0], values[1], kernel.bestU.x, kernel.bestU.y,
+                                     kernel.pdofOrigin};
         const auto firstChunk = [&](unsigned t) {
             const std::size_t b = t * EdrMonteCarlo::kChunk;
             const std::size_t e = std::min(n, b + EdrMonteCarlo::kChunk);
-            std::vector<double>& buffer = sc.first[t];
-            buffer.clear();
-            BufferSink sink{buffer};
+            ValueSink sink{values, b};
             tallies[t] = runChunk(kernel, s.seed, t, b, e, sink);
             drawn.arrive_and_wait();
             pilots[t] = pilotFromChunk(tallies[0], pilotBins);
             const auto c = countsOf(t);
-            KeptSink ks{values, binCols, c.data(), pilots[t].data(), kernel.isa, b};
+            KeptSink ks{values, binCols, c.data(), pilots[t].data(), kernel.isa, b, false};
             alignas(64) double block[kEdrOutputCount][kEdrBlock];
-            const std::size_t m = buffer.size() / kEdrOutputCount;
+            const std::size_t m = tallies[t].accepted;
             for (std::size_t i = 0; i < m; i += kEdrBlock) {
                 const std::size_t k = std::min(kEdrBlock, m - i);
-                for (std::size_t r = 0; r < k; ++r)
-                    for (int j = 0; j < kEdrOutputCount; ++j)
-                        block[j][r] = buffer[(i + r) * kEdrOutputCount + j];
+                for (int j = 0; j < kEdrOutputCount; ++j)
+                    for (std::size_t r = 0; r < k; ++r)
+                        block[j][r] = kKeptColumnOf[j] >= 0
+                                          ? values[kKeptColumnOf[j]][b + i + r]
+                                          : derived(j, b + i + r);
                 ks.block(block, k);
             }
             ks.finish();
