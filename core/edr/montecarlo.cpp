@@ -1319,10 +1319,11 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
     }
     // Each output's counts added up over the threads, and its bins sorted into those whose
     // count goes to one reported bin and those to scan; the outputs split between the threads.
-    // With a plan, only its candidates (and the end bins, which reach to the extremes) are
-    // checked one by one; each run of bins between them maps to one reported bin (the
-    // binning is monotonic and no edge lies within), which its first and last bins' bounds
-    // confirm, and adds its count there. A run that is not confirmed is checked bin by bin.
+    // With a plan, only the bins within three of each edge (and the end bins, which reach to
+    // the extremes) are checked one by one; each run of bins between them maps to one
+    // reported bin (the binning is monotonic and no edge lies within), which its first and
+    // last bins' bounds confirm, and adds its count there. A run that is not confirmed is
+    // checked bin by bin.
     onThreads(parts, [&](unsigned t) {
         for (int j = static_cast<int>(t); j < kEdrOutputCount; j += static_cast<int>(parts)) {
             std::vector<std::uint32_t>& total = sc.counts[static_cast<std::size_t>(j)];
