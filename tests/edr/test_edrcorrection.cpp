@@ -914,9 +914,15 @@ void TestEdrCorrection::monteCarloRedrawnEqualsKept()
 void TestEdrCorrection::monteCarloKeptSummaryIsExact_data()
 {
     QTest::addColumn<int>("variant");
-    QTest::newRow("published ranges") << 0;
-    QTest::newRow("heavy tail beyond chunk 0's widened range") << 1;
-    QTest::newRow("vehicle 2, cuts, corridor") << 2;
+    QTest::addColumn<int>("bins");
+    QTest::newRow("published ranges") << 0 << 37;
+    QTest::newRow("heavy tail beyond chunk 0's widened range") << 1 << 37;
+    QTest::newRow("vehicle 2, cuts, corridor") << 2 << 37;
+    // Edges far apart (the scan's arithmetic test, the runs between the edges' bins) and
+    // too close for it (every bin checked, every flag loaded).
+    QTest::newRow("3 bins") << 0 << 3;
+    QTest::newRow("1 bin") << 1 << 1;
+    QTest::newRow("400 bins") << 0 << 400;
 }
 
 void TestEdrCorrection::monteCarloKeptSummaryIsExact()
@@ -925,6 +931,7 @@ void TestEdrCorrection::monteCarloKeptSummaryIsExact()
     // binned one by one) against the definition: every kept value binned on [min, max]
     // (128 fine bins to a reported bin) and sorted for the order statistics.
     QFETCH(int, variant);
+    QFETCH(int, bins);
     EdrMonteCarloInput in = publishedRanges({24.19, 5.09}, -90.0, {-7.80, -1.50});
     if (variant == 1) {
         in.vehicles[1].mass =
@@ -941,7 +948,7 @@ void TestEdrCorrection::monteCarloKeptSummaryIsExact()
     s.samples = 150001;
     s.seed = 11;
     s.threads = 2;
-    s.bins = 37;
+    s.bins = bins;
     EdrMonteCarlo mc;
     const EdrMonteCarloResult r = mc.run(in, s);
     QVERIFY(r.accepted > 1000);
@@ -953,9 +960,10 @@ void TestEdrCorrection::monteCarloKeptSummaryIsExact()
         const EdrDistribution& d = r.outputs[j];
         QCOMPARE(d.min, *std::min_element(v.begin(), v.end()));
         QCOMPARE(d.max, *std::max_element(v.begin(), v.end()));
-        const std::size_t sub = 65535 / 37 > 128 ? 128 : 65535 / 37;
-        const double fine = double(37 * sub);
-        std::vector<std::uint64_t> counts(37, 0);
+        const std::size_t nb = static_cast<std::size_t>(bins);
+        const std::size_t sub = 65535 / nb > 128 ? 128 : 65535 / nb;
+        const double fine = double(nb * sub);
+        std::vector<std::uint64_t> counts(nb, 0);
         for (double x : v)
             ++counts[edrBinOf(x, d.min, fine / (d.max - d.min), fine - 1) / sub];
         QVERIFY2(counts == d.histogram.counts, edrOutputKey(EdrOutput(j)));
