@@ -690,11 +690,9 @@ struct CoarseBin {
     }
 };
 
-// Where the samples of ranks[q] sit: their sub-bin, the samples before it, and their slice
-// of the gather buffer (ranks in one sub-bin share its slice).
+// Where the samples of ranks[q] sit: their bin and the samples before it.
 struct RankBins {
-    std::array<std::size_t, 3> bin{}, before{}, offset{};
-    std::size_t total = 0;
+    std::array<std::size_t, 3> bin{}, before{};
 };
 
 RankBins locateRanks(const std::vector<std::uint32_t>& fine,
@@ -707,10 +705,6 @@ RankBins locateRanks(const std::vector<std::uint32_t>& fine,
             cum += fine[b++];
         rb.bin[q] = b;
         rb.before[q] = cum;
-        const bool shared = q > 0 && rb.bin[q] == rb.bin[q - 1];
-        rb.offset[q] = shared ? rb.offset[q - 1] : rb.total;
-        if (!shared)
-            rb.total += fine[b];
     }
     return rb;
 }
@@ -1306,15 +1300,17 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
     // for it, every bin is checked and every flag loaded.
     std::array<EdrScanPlan, kEdrOutputCount> plans;
     std::array<bool, kEdrOutputCount> planned{};
+    std::array<double, kEdrOutputCount> origin{}, spacing{}; // the edges: origin + k spacing
     std::array<std::vector<std::uint16_t>, kEdrOutputCount> flagged; // each output's flagged bins
     for (int j = 0; j < kEdrOutputCount; ++j) {
         const EdrDistribution& d = result.outputs[j];
-        const double spacing = (d.max - d.min) / static_cast<double>(coarse) * pilot[j].scale;
+        origin[j] = (d.min - pilot[j].lo) * pilot[j].scale;
+        spacing[j] = (d.max - d.min) / static_cast<double>(coarse) * pilot[j].scale;
         constexpr double kMargin = 2.0;
-        planned[j] = spacing > 8.0 * (1.0 + 2.0 * kMargin) && std::isfinite(spacing) &&
+        planned[j] = spacing[j] > 8.0 * (1.0 + 2.0 * kMargin) && std::isfinite(spacing[j]) &&
                      pilotBins >= 2;
         if (planned[j])
-            plans[j] = edrScanPlan((d.min - pilot[j].lo) * pilot[j].scale, spacing, kMargin);
+            plans[j] = edrScanPlan(origin[j], spacing[j], kMargin);
         plans[j].flags = sc.flags.data() + j * pilotBins;
     }
     // Each output's counts added up over the threads, and its bins sorted into those whose
@@ -1374,11 +1370,9 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
                 // The bins around each edge, origin + k spacing, three bins to each side.
                 std::size_t run = 1;
                 check(0);
-                const double origin = (d.min - pilot[j].lo) * pilot[j].scale;
-                const double spacing = (d.max - d.min) / static_cast<double>(coarse) * pilot[j].scale;
                 const double top = static_cast<double>(pilotBins - 1);
                 for (std::size_t k = 0; k <= coarse; ++k) {
-                    const double at = origin + static_cast<double>(k) * spacing;
+                    const double at = origin[j] + static_cast<double>(k) * spacing[j];
                     const double from = std::clamp(std::floor(at) - 3.0, 1.0, top);
                     const double to = std::clamp(std::floor(at) + 4.0, 1.0, top); // exclusive
                     const auto b0 = std::max(run, static_cast<std::size_t>(from));
