@@ -8,6 +8,7 @@
 #include "edr/vehicle.h"
 #include "stats/percentile.h"
 #include "stats/random.h"
+#include "stats/workers.h"
 
 #include <algorithm>
 #include <atomic>
@@ -739,7 +740,8 @@ struct NoPrologue {
 };
 
 template <class Work, class Prologue = NoPrologue>
-bool sweep(std::size_t n, unsigned threads, const EdrMonteCarloSettings& s, double done0,
+bool sweep(Workers& workers, std::size_t n, unsigned threads, const EdrMonteCarloSettings& s,
+           double done0,
            double share, Work&& work, std::size_t first = 0, Prologue&& prologue = {})
 {
     const std::size_t chunks = (n + EdrMonteCarlo::kChunk - 1) / EdrMonteCarlo::kChunk;
@@ -761,12 +763,7 @@ bool sweep(std::size_t n, unsigned threads, const EdrMonteCarloSettings& s, doub
                 cancel = true;
         }
     };
-    {
-        std::vector<std::jthread> pool;
-        for (unsigned t = 1; t < threads; ++t)
-            pool.emplace_back(worker, t);
-        worker(0);
-    }
+    workers.run(threads, worker);
     return !cancel.load();
 }
 
@@ -874,15 +871,15 @@ std::array<Binning, kEdrOutputCount> pilotBinning(const Kernel& kernel,
 
 // Pass 1: the counts, the extremes, and the histograms on the pilot's bins, added up over
 // the threads; starts the searches of the three percentiles of each output.
-bool countingPass(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned threads,
-                  EdrMonteCarloResult& result, std::vector<RankSearch>& searches)
+bool countingPass(Workers& workers, const Kernel& kernel, const EdrMonteCarloSettings& s,
+                  unsigned threads, EdrMonteCarloResult& result, std::vector<RankSearch>& searches)
 {
     const std::size_t n = result.samples;
     const auto pilot = pilotBinning(kernel, s, n);
     std::vector<ChunkTally> tallies((n + EdrMonteCarlo::kChunk - 1) / EdrMonteCarlo::kChunk);
     std::vector<std::vector<std::uint32_t>> counts(threads * kEdrOutputCount,
                                                    std::vector<std::uint32_t>(kPilotBins, 0));
-    const bool ok = sweep(n, threads, s, 0.0, 0.5,
+    const bool ok = sweep(workers, n, threads, s, 0.0, 0.5,
                           [&](unsigned t, std::size_t chunk, std::size_t b, std::size_t e) {
                               std::vector<std::uint32_t>* c = &counts[t * kEdrOutputCount];
                               auto sink = [&](const double* v) {
@@ -988,8 +985,8 @@ void advanceSearch(RankSearch& r, const std::vector<SearchScratch*>& parts, bool
 
 // Passes 3, 4, ...: gathers the samples of every search's bin that holds few enough, and
 // divides the others again, until every percentile is found.
-bool searchPasses(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned threads,
-                  std::size_t n, std::vector<RankSearch>& searches, HistogramCounter& histograms,
+bool searchPasses(Workers& workers, const Kernel& kernel, const EdrMonteCarloSettings& s,
+                  unsigned threads, std::size_t n, std::vector<RankSearch>& searches, HistogramCounter& histograms,
                   std::size_t& passes)
 {
     for (int pass = 0;; ++pass) {
@@ -1049,7 +1046,7 @@ bool searchPasses(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned
             };
             runChunk(kernel, s.seed, chunk, b, e, sink);
         };
-        const bool ok = sweep(n, threads, s, 1.0 - share, share, work);
+        const bool ok = sweep(workers, n, threads, s, 1.0 - share, share, work);
         ++passes;
         if (!ok)
             return false;
@@ -1087,11 +1084,11 @@ double* allocateColumn(std::size_t n)
 }
 
 // The whole summary from samples drawn again (no column kept).
-void redrawnRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned threads,
-                EdrMonteCarloResult& result)
+void redrawnRun(Workers& workers, const Kernel& kernel, const EdrMonteCarloSettings& s,
+                unsigned threads, EdrMonteCarloResult& result)
 {
     std::vector<RankSearch> searches;
-    result.cancelled = !countingPass(kernel, s, threads, result, searches);
+    result.cancelled = !countingPass(workers, kernel, s, threads, result, searches);
     result.passes = 1;
     if (result.cancelled || result.accepted == 0)
         return;
@@ -1100,7 +1097,7 @@ void redrawnRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned t
     HistogramCounter histograms(result, s.bins, threads);
     // Each pass of the searches draws the samples once more.
     result.cancelled =
-        !searchPasses(kernel, s, threads, result.samples, searches, histograms, result.passes);
+        !searchPasses(workers, kernel, s, threads, result.samples, searches, histograms, result.passes);
 }
 
 // ---- Kept in memory: the summary from columns binned while sampling ----------------------
@@ -1218,20 +1215,12 @@ struct DerivedOutputs {
     }
 };
 
-// Runs f(t) for t in [0, threads), t = 0 on this thread.
-template <class F> void onThreads(unsigned threads, F&& f)
-{
-    std::vector<std::jthread> pool;
-    for (unsigned t = 1; t < threads; ++t)
-        pool.emplace_back([&f, t] { f(t); });
-    f(0);
-}
-
 } // namespace
 
 // What a run keeps between runs: the columns (allocated once, not zero-filled: every element
-// read was written) and each thread's counts.
+// read was written), each thread's counts, and the threads.
 struct EdrMonteCarlo::Scratch {
+    Workers workers;
     std::array<std::unique_ptr<double[], FreeColumn>, kKeptColumns> values;
     std::array<std::unique_ptr<std::uint16_t[], FreeColumn>, kEdrOutputCount> bins;
     std::size_t capacity = 0;
@@ -1320,7 +1309,7 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
     // reported bin (the binning is monotonic and no edge lies within), which its first and
     // last bins' bounds confirm, and adds its count there. A run that is not confirmed is
     // checked bin by bin.
-    onThreads(parts, [&](unsigned t) {
+    sc.workers.run(parts, [&](unsigned t) {
         for (int j = static_cast<int>(t); j < kEdrOutputCount; j += static_cast<int>(parts)) {
             std::vector<std::uint32_t>& total = sc.counts[static_cast<std::size_t>(j)];
             for (unsigned u = 1; u < threads; ++u) {
@@ -1422,7 +1411,7 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
     std::vector<Found> found(parts * kEdrOutputCount);
     const DerivedOutputs derived{sc.values[0].get(), sc.values[1].get(), sc.bestUx, sc.bestUy,
                                  sc.pdofOrigin};
-    onThreads(parts, [&](unsigned t) {
+    sc.workers.run(parts, [&](unsigned t) {
         const std::size_t begin = n * t / parts, end = n * (t + 1) / parts;
         for (int j = 0; j < kEdrOutputCount; ++j) {
             Found& f = found[t * kEdrOutputCount + j];
@@ -1558,7 +1547,7 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
         const double done0 =
             static_cast<double>(std::min(n, threads * EdrMonteCarlo::kChunk)) / static_cast<double>(n);
         result.cancelled = !sweep(
-            n, threads, s, done0, 1.0 - done0,
+            sc.workers, n, threads, s, done0, 1.0 - done0,
             [&](unsigned t, std::size_t chunk, std::size_t b, std::size_t e) {
                 const auto c = countsOf(t);
                 KeptSink ks{values, binCols, c.data(), pilots[t].data(), kernel.isa, b};
@@ -1643,12 +1632,12 @@ EdrMonteCarloResult EdrMonteCarlo::run(const EdrMonteCarloInput& in,
         m_scratch->kept = 0;
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     const unsigned threads = threadCount(settings.threads, chunks);
-    if (n > settings.keepLimit) {
-        redrawnRun(kernel, settings, threads, result);
-        return result;
-    }
     if (!m_scratch)
         m_scratch.reset(new Scratch);
+    if (n > settings.keepLimit) {
+        redrawnRun(m_scratch->workers, kernel, settings, threads, result);
+        return result;
+    }
     keptRun(kernel, settings, threads, *m_scratch, result);
     return result;
 }

@@ -13,6 +13,7 @@
 #include "stats/percentile.h"
 #include "stats/random.h"
 #include "stats/sampling.h"
+#include "stats/workers.h"
 #include "units/units.h"
 
 #include "publishedcases.h"
@@ -20,6 +21,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -101,6 +103,7 @@ private slots:
     void edrPercentilesAreOrderStatistics();
     void pedestrianSameBytesAnyThreads();
     void edrSameBytesAnyThreads();
+    void workersRunEachCallOnce();
     void tiedSolveMedianIsBestEstimate();
     void tiedInputLeavesTheTornado();
 };
@@ -531,11 +534,54 @@ void TestStats::edrSameBytesAnyThreads()
     QCOMPARE(one.accepted + one.failed + one.cut, s.samples);
     QCOMPARE(one.accepted, four.accepted);
     QCOMPARE(one.failed, four.failed);
-    for (int j = 0; j < kEdrOutputCount; ++j) {
-        const EdrDistribution &a = one.outputs[j], &b = four.outputs[j];
-        QVERIFY(a.min == b.min && a.max == b.max && a.p05 == b.p05 && a.p50 == b.p50 &&
-                a.p95 == b.p95 && a.histogram.counts == b.histogram.counts);
+    // The same object again with 4, 2 and 3 threads: its kept threads (stats/workers.h)
+    // serve runs with fewer and with more threads than it has.
+    std::vector<EdrMonteCarloResult> others{four};
+    for (const unsigned t : {4u, 2u, 3u}) {
+        s.threads = t;
+        others.push_back(mc.run(in, s));
     }
+    for (const EdrMonteCarloResult& other : others)
+        for (int j = 0; j < kEdrOutputCount; ++j) {
+            const EdrDistribution &a = one.outputs[j], &b = other.outputs[j];
+            QVERIFY(a.min == b.min && a.max == b.max && a.p05 == b.p05 && a.p50 == b.p50 &&
+                    a.p95 == b.p95 && a.histogram.counts == b.histogram.counts);
+        }
+}
+
+// Every phase calls its job once for each index and for no other, whatever the threads
+// kept from earlier phases, and a job's exception reaches the caller without losing the
+// team.
+void TestStats::workersRunEachCallOnce()
+{
+    Workers workers;
+    const unsigned sizes[] = {3, 1, 2, 5, 2, 1, 4};
+    std::atomic<unsigned> calls[5];
+    for (int round = 0; round < 300; ++round) {
+        const unsigned n = sizes[round % 7];
+        for (auto& c : calls)
+            c = 0;
+        workers.run(n, [&](unsigned t) {
+            QVERIFY(t < n);
+            ++calls[t];
+        });
+        for (unsigned t = 0; t < 5; ++t)
+            QCOMPARE(calls[t].load(), t < n ? 1u : 0u);
+    }
+    QCOMPARE(workers.kept(), std::size_t(4));
+    bool thrown = false;
+    try {
+        workers.run(3, [](unsigned t) {
+            if (t == 2)
+                throw std::runtime_error("job 2");
+        });
+    } catch (const std::runtime_error& e) {
+        thrown = QByteArray(e.what()) == "job 2";
+    }
+    QVERIFY(thrown);
+    std::atomic<unsigned> sum{0};
+    workers.run(4, [&](unsigned t) { sum += t + 1; });
+    QCOMPARE(sum.load(), 10u);
 }
 
 void TestStats::tiedSolveMedianIsBestEstimate()

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-FileCopyrightText: 2026 The Trajecta authors
+
+#include "stats/workers.h"
+
+#include <algorithm>
+
+namespace trajecta::core {
+
+Workers::~Workers()
+{
+    m_stop.store(true);
+    m_phase.fetch_add(1);
+    m_phase.notify_all();
+    for (std::thread& t : m_threads)
+        t.join();
+}
+
+void Workers::record(std::exception_ptr e)
+{
+    const std::lock_guard lock(m_errorMutex);
+    if (!m_error)
+        m_error = std::move(e);
+}
+
+void Workers::loop(unsigned index)
+{
+    std::uint64_t seen = 0;
+    for (;;) {
+        m_phase.wait(seen);
+        seen = m_phase.load();
+        if (m_stop.load())
+            return;
+        if (index < m_active) {
+            try {
+                m_call(m_job, index);
+            } catch (...) {
+                record(std::current_exception());
+            }
+        }
+        // Every kept thread checks in, needed or not, so that the next phase's fields are
+        // written only while all of them wait.
+        if (m_pending.fetch_sub(1) == 1)
+            m_pending.notify_one();
+    }
+}
+
+void Workers::runErased(unsigned threads, const void* job, Call call)
+{
+    threads = threads ? threads : 1;
+    m_error = nullptr;
+    if (threads > 1) {
+        // The phase's fields are written before the phase number that publishes them, and
+        // each thread reads them after it sees that number (sequentially consistent atomics).
+        m_job = job;
+        m_call = call;
+        m_active = threads;
+        const std::size_t kept = std::max<std::size_t>(m_threads.size(), threads - 1);
+        m_pending.store(static_cast<unsigned>(kept));
+        m_phase.fetch_add(1);
+        // A thread started now starts from phase 0, so it runs (or skips) this phase too.
+        while (m_threads.size() < kept) {
+            const auto index = static_cast<unsigned>(m_threads.size() + 1);
+            m_threads.emplace_back([this, index] { loop(index); });
+        }
+        m_phase.notify_all();
+    }
+    try {
+        call(job, 0);
+    } catch (...) {
+        record(std::current_exception());
+    }
+    for (unsigned left; (left = m_pending.load()) != 0;)
+        m_pending.wait(left);
+    if (m_error)
+        std::rethrow_exception(std::exchange(m_error, nullptr));
+}
+
+} // namespace trajecta::core
