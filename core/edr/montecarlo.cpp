@@ -733,16 +733,16 @@ unsigned threadCount(unsigned requested, std::size_t chunks)
 
 // One pass over the samples: every chunk from `first` on, on `threads` threads,
 // `work(thread, chunk, begin, end)`; progress is reported as done0 + share * (fraction of
-// this pass). `prologue(thread)` runs on each thread before its first chunk. False when the
-// progress callback cancelled.
+// this pass). `prologue(thread)` runs on each thread before its first chunk, and
+// `epilogue(thread)` after its last. False when the progress callback cancelled.
 struct NoPrologue {
     void operator()(unsigned) const {}
 };
 
-template <class Work, class Prologue = NoPrologue>
+template <class Work, class Prologue = NoPrologue, class Epilogue = NoPrologue>
 bool sweep(Workers& workers, std::size_t n, unsigned threads, const EdrMonteCarloSettings& s,
-           double done0,
-           double share, Work&& work, std::size_t first = 0, Prologue&& prologue = {})
+           double done0, double share, Work&& work, std::size_t first = 0, Prologue&& prologue = {},
+           Epilogue&& epilogue = {})
 {
     const std::size_t chunks = (n + EdrMonteCarlo::kChunk - 1) / EdrMonteCarlo::kChunk;
     const std::size_t total = n - std::min(n, first * EdrMonteCarlo::kChunk);
@@ -753,7 +753,7 @@ bool sweep(Workers& workers, std::size_t n, unsigned threads, const EdrMonteCarl
         for (;;) {
             const std::size_t chunk = next.fetch_add(1);
             if (chunk >= chunks || cancel.load(std::memory_order_relaxed))
-                return;
+                break;
             const std::size_t begin = chunk * EdrMonteCarlo::kChunk;
             const std::size_t end = std::min(n, begin + EdrMonteCarlo::kChunk);
             work(thread, chunk, begin, end);
@@ -762,6 +762,7 @@ bool sweep(Workers& workers, std::size_t n, unsigned threads, const EdrMonteCarl
             if (s.progress && !s.progress(f))
                 cancel = true;
         }
+        epilogue(thread);
     };
     workers.run(threads, worker);
     return !cancel.load();
@@ -1261,8 +1262,42 @@ struct BinBounds {
 };
 
 
-// The summary of the kept columns (see above). `counts` are each thread's provisional
-// counts; `d` of each output holds its best estimate and extremes.
+// The samples of one output in the bins below b, from each thread's running sums of its
+// counts (edrRunningSums): prefix[b], b = 0 .. bins.
+struct RunningSums {
+    const std::vector<std::vector<std::uint32_t>>& counts; // [thread * outputs + output]
+    unsigned threads;
+    int j;
+    RunningSums(const std::vector<std::vector<std::uint32_t>>& c, unsigned t, int output)
+        : counts(c), threads(t), j(output)
+    {
+    }
+    std::uint64_t operator[](std::size_t b) const
+    {
+        if (b == 0)
+            return 0;
+        std::uint64_t sum = 0;
+        for (unsigned t = 0; t < threads; ++t)
+            sum += counts[t * kEdrOutputCount + j][b - 1];
+        return sum;
+    }
+    /// The first b in [from, to) with prefix[b] > v, or `to` (prefix is nondecreasing).
+    std::size_t firstAbove(std::size_t from, std::size_t to, std::uint64_t v) const
+    {
+        while (from < to) {
+            const std::size_t mid = from + (to - from) / 2;
+            if ((*this)[mid] > v)
+                to = mid;
+            else
+                from = mid + 1;
+        }
+        return from;
+    }
+};
+
+// The summary of the kept columns (see above). `sc.counts` are each thread's provisional
+// counts as running sums (edrRunningSums); `d` of each output holds its best estimate and
+// extremes.
 void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
                    const std::array<Binning, kEdrOutputCount>& pilot, int bins, unsigned threads,
                    EdrBlockIsa isa)
@@ -1302,89 +1337,82 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
             plans[j] = edrScanPlan(origin[j], spacing[j], kMargin);
         plans[j].flags = sc.flags.data() + j * pilotBins;
     }
-    // Each output's counts added up over the threads, and its bins sorted into those whose
-    // count goes to one reported bin and those to scan; the outputs split between the threads.
-    // With a plan, only the bins within three of each edge (and the end bins, which reach to
-    // the extremes) are checked one by one; each run of bins between them maps to one
-    // reported bin (the binning is monotonic and no edge lies within), which its first and
-    // last bins' bounds confirm, and adds its count there. A run that is not confirmed is
+    // Each output's bins sorted into those whose count goes to one reported bin and those to
+    // scan, from the running sums: a few hundred bins an output, on this thread. With a plan,
+    // only the bins within three of each edge (and the end bins, which reach to the
+    // extremes) are checked one by one; each run of bins between them maps to one reported
+    // bin (the binning is monotonic and no edge lies within), which its first and last
+    // bins' bounds confirm, and adds its count there. A run that is not confirmed is
     // checked bin by bin.
-    sc.workers.run(parts, [&](unsigned t) {
-        for (int j = static_cast<int>(t); j < kEdrOutputCount; j += static_cast<int>(parts)) {
-            std::vector<std::uint32_t>& total = sc.counts[static_cast<std::size_t>(j)];
-            for (unsigned u = 1; u < threads; ++u) {
-                const std::vector<std::uint32_t>& c = sc.counts[u * kEdrOutputCount + j];
-                for (std::size_t b = 0; b < pilotBins; ++b)
-                    total[b] += c[b];
-            }
-            EdrDistribution& d = result.outputs[j];
-            const CoarseBin& coarseBin = coarseOf[static_cast<std::size_t>(j)];
-            d.histogram.counts.assign(coarse, 0);
-            std::uint8_t* flags = sc.flags.data() + j * pilotBins;
-            const BinBounds bounds(pilot[j], d.min, d.max);
-            const auto check = [&](std::size_t b) {
-                if (total[b] == 0)
-                    return;
-                const auto [l, h] = bounds(b);
-                const std::size_t cl = coarseBin(l), ch = coarseBin(h);
-                if (cl == ch)
-                    d.histogram.counts[cl] += total[b];
-                else {
-                    flags[b] = kStraddles;
-                    flagged[j].push_back(static_cast<std::uint16_t>(b));
-                }
-            };
-            const auto checkRun = [&](std::size_t b0, std::size_t b1) { // [b0, b1)
-                std::uint64_t sum = 0;
-                for (std::size_t b = b0; b < b1; ++b)
-                    sum += total[b];
-                if (sum == 0)
-                    return;
-                std::size_t first = b0, last = b1 - 1;
-                while (total[first] == 0)
-                    ++first;
-                while (total[last] == 0)
-                    --last;
-                const std::size_t cl = coarseBin(bounds(first).first);
-                if (cl == coarseBin(bounds(last).second))
-                    d.histogram.counts[cl] += sum;
-                else
-                    for (std::size_t b = first; b <= last; ++b)
-                        check(b);
-            };
-            if (!planned[j])
-                for (std::size_t b = 0; b < pilotBins; ++b)
-                    check(b);
+    for (int j = 0; j < kEdrOutputCount; ++j) {
+        const RunningSums prefix(sc.counts, threads, j);
+        const auto count = [&prefix](std::size_t b) { return prefix[b + 1] - prefix[b]; };
+        EdrDistribution& d = result.outputs[j];
+        const CoarseBin& coarseBin = coarseOf[static_cast<std::size_t>(j)];
+        d.histogram.counts.assign(coarse, 0);
+        std::uint8_t* flags = sc.flags.data() + j * pilotBins;
+        const BinBounds bounds(pilot[j], d.min, d.max);
+        const auto check = [&](std::size_t b) {
+            if (count(b) == 0)
+                return;
+            const auto [l, h] = bounds(b);
+            const std::size_t cl = coarseBin(l), ch = coarseBin(h);
+            if (cl == ch)
+                d.histogram.counts[cl] += count(b);
             else {
-                // The bins around each edge, origin + k spacing, three bins to each side.
-                std::size_t run = 1;
-                check(0);
-                const double top = static_cast<double>(pilotBins - 1);
-                for (std::size_t k = 0; k <= coarse; ++k) {
-                    const double at = origin[j] + static_cast<double>(k) * spacing[j];
-                    const double from = std::clamp(std::floor(at) - 3.0, 1.0, top);
-                    const double to = std::clamp(std::floor(at) + 4.0, 1.0, top); // exclusive
-                    const auto b0 = std::max(run, static_cast<std::size_t>(from));
-                    const auto b1 = static_cast<std::size_t>(to);
-                    if (b0 >= b1)
-                        continue;
-                    checkRun(run, b0);
-                    for (std::size_t b = b0; b < b1; ++b)
-                        check(b);
-                    run = b1;
-                }
-                checkRun(run, pilotBins - 1);
-                check(pilotBins - 1);
+                flags[b] = kStraddles;
+                flagged[j].push_back(static_cast<std::uint16_t>(b));
             }
-            rb[j] = locateRanks(total, ranks);
-            for (int q = 0, s = -1; q < 3; ++q) {
-                s += q == 0 || rb[j].bin[q] != rb[j].bin[q - 1] ? 1 : 0;
-                slot[j][q] = s;
-                flags[rb[j].bin[q]] |= static_cast<std::uint8_t>(2u << s);
-                flagged[j].push_back(static_cast<std::uint16_t>(rb[j].bin[q]));
+        };
+        const auto checkRun = [&](std::size_t b0, std::size_t b1) { // [b0, b1)
+            const std::uint64_t below = prefix[b0], sum = prefix[b1] - below;
+            if (sum == 0)
+                return;
+            // The run's first and last bins that hold samples.
+            const std::size_t first = prefix.firstAbove(b0 + 1, b1 + 1, below) - 1;
+            const std::size_t last = prefix.firstAbove(b0, b1 + 1, prefix[b1] - 1) - 1;
+            const std::size_t cl = coarseBin(bounds(first).first);
+            if (cl == coarseBin(bounds(last).second))
+                d.histogram.counts[cl] += sum;
+            else
+                for (std::size_t b = first; b <= last; ++b)
+                    check(b);
+        };
+        if (!planned[j])
+            for (std::size_t b = 0; b < pilotBins; ++b)
+                check(b);
+        else {
+            // The bins around each edge, origin + k spacing, three bins to each side.
+            std::size_t run = 1;
+            check(0);
+            const double top = static_cast<double>(pilotBins - 1);
+            for (std::size_t k = 0; k <= coarse; ++k) {
+                const double at = origin[j] + static_cast<double>(k) * spacing[j];
+                const double from = std::clamp(std::floor(at) - 3.0, 1.0, top);
+                const double to = std::clamp(std::floor(at) + 4.0, 1.0, top); // exclusive
+                const auto b0 = std::max(run, static_cast<std::size_t>(from));
+                const auto b1 = static_cast<std::size_t>(to);
+                if (b0 >= b1)
+                    continue;
+                checkRun(run, b0);
+                for (std::size_t b = b0; b < b1; ++b)
+                    check(b);
+                run = b1;
             }
+            checkRun(run, pilotBins - 1);
+            check(pilotBins - 1);
         }
-    });
+        for (int q = 0; q < 3; ++q) { // the last b with prefix[b] <= rank
+            rb[j].bin[q] = prefix.firstAbove(0, pilotBins + 1, ranks[q]) - 1;
+            rb[j].before[q] = prefix[rb[j].bin[q]];
+        }
+        for (int q = 0, s = -1; q < 3; ++q) {
+            s += q == 0 || rb[j].bin[q] != rb[j].bin[q - 1] ? 1 : 0;
+            slot[j][q] = s;
+            flags[rb[j].bin[q]] |= static_cast<std::uint8_t>(2u << s);
+            flagged[j].push_back(static_cast<std::uint16_t>(rb[j].bin[q]));
+        }
+    }
     // The plans checked on the flagged bins themselves: the scan uses a plan only where its
     // test passes every one.
     for (int j = 0; j < kEdrOutputCount; ++j) {
@@ -1449,7 +1477,8 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
                 all.insert(all.end(), b.begin(), b.end());
             }
             const std::size_t k = ranks[q] - rb[j].before[q];
-            if (all.size() != sc.counts[static_cast<std::size_t>(j)][rb[j].bin[q]] || k >= all.size())
+            const RunningSums prefix(sc.counts, threads, j);
+            if (all.size() != prefix[rb[j].bin[q] + 1] - prefix[rb[j].bin[q]] || k >= all.size())
                 throw std::logic_error("EDR Monte Carlo: a kept bin lost samples");
             std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k), all.end());
             *targets[q] = all[k];
@@ -1554,7 +1583,16 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
                 tallies[chunk] = runChunk(kernel, s.seed, chunk, b, e, ks);
                 ks.finish();
             },
-            threads, firstChunk);
+            threads, firstChunk,
+            [&](unsigned t) {
+                // Each thread's counts made running sums for the summary (RunningSums) on the
+                // thread that counted them, while the others finish their last chunks: added
+                // up over the threads afterwards, half the counts had crossed between the
+                // cores' caches.
+                for (int j = 0; j < kEdrOutputCount; ++j)
+                    edrRunningSums(kernel.isa, sc.counts[t * kEdrOutputCount + j].data(),
+                                   pilotBins);
+            });
     }
     const std::array<Binning, kEdrOutputCount> pilot = pilots[0];
     const auto range = addTallies(result, tallies);

@@ -150,6 +150,38 @@ void blockExtremesBaseline(const double (&v)[5][kEdrBlock], double* lo, double* 
 }
 #endif
 
+void runningSumsScalar(std::uint32_t* c, std::size_t begin, std::size_t n, std::uint32_t run)
+{
+    for (std::size_t b = begin; b < n; ++b)
+        c[b] = run += c[b];
+}
+
+#if defined(TRAJECTA_EDR_X86)
+// Eight sums a step: within each 128-bit half by two shifts, then the low half's total
+// added to the high half, then the running total of the steps before (the loop's one
+// dependency, two operations long, where the scalar loop's was a load, an addition and a
+// store a bin).
+[[gnu::target("avx2")]] void runningSumsAvx2(std::uint32_t* c, std::size_t n)
+{
+    __m256i run = _mm256_setzero_si256(); // the total so far, in every lane
+    const __m256i top = _mm256_set1_epi32(7);
+    const __m256i lane3 = _mm256_set1_epi32(3);
+    std::size_t b = 0;
+    for (; b + 8 <= n; b += 8) {
+        __m256i x = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c + b));
+        x = _mm256_add_epi32(x, _mm256_slli_si256(x, 4));
+        x = _mm256_add_epi32(x, _mm256_slli_si256(x, 8));
+        // Lane 3's sum added to lanes 4 .. 7.
+        const __m256i carry = _mm256_permutevar8x32_epi32(x, lane3);
+        x = _mm256_add_epi32(x, _mm256_blend_epi32(_mm256_setzero_si256(), carry, 0xf0));
+        x = _mm256_add_epi32(x, run);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(c + b), x);
+        run = _mm256_permutevar8x32_epi32(x, top);
+    }
+    runningSumsScalar(c, b, n, b ? c[b - 1] : 0);
+}
+#endif
+
 // The flagged samples eight at a time, eight flags tested with one branch: a few in a
 // thousand samples are flagged, and a branch per sample cost three times as much.
 void flaggedScalar(const std::uint16_t* idx, std::size_t begin, std::size_t end,
@@ -226,6 +258,18 @@ void edrFlaggedSamples(EdrBlockIsa isa, const std::uint16_t* idx, std::size_t be
 #endif
     (void)isa;
     flaggedScalar(idx, begin, end, plan.flags, hits);
+}
+
+void edrRunningSums(EdrBlockIsa isa, std::uint32_t* counts, std::size_t n)
+{
+#if defined(TRAJECTA_EDR_X86)
+    if (isa == EdrBlockIsa::Avx2) {
+        runningSumsAvx2(counts, n);
+        return;
+    }
+#endif
+    (void)isa;
+    runningSumsScalar(counts, 0, n, 0);
 }
 
 EdrScanPlan edrScanPlan(double origin, double spacing, double margin)

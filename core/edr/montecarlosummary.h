@@ -34,6 +34,10 @@ namespace trajecta::core {
 void edrFineBins(EdrBlockIsa isa, const double* x, std::size_t n, double lo, double scale,
                  double last, std::uint16_t* idx, std::uint32_t* counts);
 
+/// The running sums of counts[0, n) in place: counts[b] becomes the sum of counts[0 .. b]
+/// (the sums below 2^32).
+void edrRunningSums(EdrBlockIsa isa, std::uint32_t* counts, std::size_t n);
+
 /// Which fine bins the summary must read the samples of (flags[b] != 0), with a test a
 /// vectorised scan can apply to a bin without loading its flag. Most flagged bins straddle
 /// an edge of a reported bin, and those edges lie at fine-bin positions origin + k spacing:

@@ -4,8 +4,40 @@
 #include "stats/workers.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace trajecta::core {
+
+namespace {
+
+// How long a thread spins on a word before it sleeps on it. Waking a sleeping thread took
+// 25 to 50 us on the project's virtual machine (its processor halted when idle), where a
+// run's phases follow one another within a tenth of a millisecond; half a millisecond of
+// spinning after each phase keeps the thread awake through a run and through back-to-back
+// runs (a case's recorders, a slider), and lets it sleep when idle.
+constexpr auto kSpin = std::chrono::microseconds(500);
+
+inline void pause()
+{
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
+
+// Returns once `word` no longer holds `old`: spinning for kSpin, then asleep.
+template <class T> void awaitChange(const std::atomic<T>& word, T old)
+{
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    for (unsigned i = 1; word.load() == old; ++i) {
+        pause();
+        if (i % 256 == 0 && std::chrono::steady_clock::now() > until) {
+            word.wait(old);
+            return;
+        }
+    }
+}
+
+} // namespace
 
 Workers::~Workers()
 {
@@ -27,7 +59,7 @@ void Workers::loop(unsigned index)
 {
     std::uint64_t seen = 0;
     for (;;) {
-        m_phase.wait(seen);
+        awaitChange(m_phase, seen);
         seen = m_phase.load();
         if (m_stop.load())
             return;
@@ -71,7 +103,7 @@ void Workers::runErased(unsigned threads, const void* job, Call call)
         record(std::current_exception());
     }
     for (unsigned left; (left = m_pending.load()) != 0;)
-        m_pending.wait(left);
+        awaitChange(m_pending, left);
     if (m_error)
         std::rethrow_exception(std::exchange(m_error, nullptr));
 }

@@ -7,7 +7,8 @@
 // the EDR Monte Carlo has three such phases (the sampling and two of the summary); starting
 // and joining a thread for each took about 0.1 ms a phase on the project's machine, a
 // tenth of a 10^6-sample run on two cores. A kept thread waits for the next phase on an
-// atomic word (a futex), which wakes it in a few microseconds.
+// atomic word: spinning for half a millisecond (the phases of a run, and back-to-back runs,
+// follow within that), then asleep (a futex).
 //
 // One owner runs one phase at a time (not thread-safe): the EDR Monte Carlo keeps one team
 // in its scratch, as it keeps its columns.

@@ -1153,6 +1153,18 @@ void TestEdrCorrection::monteCarloSummaryLoopsMatchScalar()
             QCOMPARE(l[j], ls[j]);
             QCOMPARE(h[j], hs[j]);
         }
+        // Running sums in place, over lengths that leave every remainder of the eight-bin
+        // step, on counts up to 2^24 (the sums stay below 2^32).
+        for (std::size_t n : {0, 1, 7, 8, 9, 15, 16, 17, 63, 5120, 5123}) {
+            std::vector<std::uint32_t> c(n), want(n);
+            std::uint32_t run = 0;
+            for (std::size_t b = 0; b < n; ++b) {
+                c[b] = static_cast<std::uint32_t>(rng.uniform() * (b % 5 == 0 ? 16777216.0 : 90.0));
+                want[b] = run += c[b];
+            }
+            edrRunningSums(isa, c.data(), n);
+            QVERIFY2(c == want, qPrintable(QString("n = %1").arg(n)));
+        }
     }
     // The scan for flagged samples: the AVX2 loop's fixed-point test (edges every 37.5 bins
     // from bin 11.25, two bins' margin, three extra bins) against a plain loop, on flags set
