@@ -540,13 +540,11 @@ ChunkTally runChunkReference(const Kernel& kernel, std::uint64_t seed, std::uint
     return chunkTally(accepted, failed, cut, lo, hi);
 }
 
-// True when every sample of a whole block was accepted.
+// True when every sample of a whole block was accepted (accepted is +0.0, every other
+// status positive).
 bool allAccepted(const double* status)
 {
-    double any = 0.0;
-    for (std::size_t i = 0; i < kEdrBlock; ++i)
-        any += status[i]; // accepted is 0, every other status positive
-    return any == 0.0;
+    return edrAllZero(status);
 }
 
 // The same samples in blocks of kEdrBlock: the block's uniforms in one go, its inputs
@@ -1563,12 +1561,19 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
             alignas(64) double block[kEdrOutputCount][kEdrBlock];
             const std::size_t m = tallies[t].accepted;
             for (std::size_t i = 0; i < m; i += kEdrBlock) {
+                // The kept columns, the rest of the block (past k) filled for the
+                // vectorised loop, whose values there are ignored.
                 const std::size_t k = std::min(kEdrBlock, m - i);
                 for (int j = 0; j < kEdrOutputCount; ++j)
+                    if (kKeptColumnOf[j] >= 0) {
+                        const double* x = values[kKeptColumnOf[j]] + b + i;
+                        std::copy(x, x + k, block[j]);
+                        std::fill(block[j] + k, block[j] + kEdrBlock, 1.0);
+                    }
+                if (!edrDerivedBlock(kernel.isa, kernel.bestU.x, kernel.bestU.y,
+                                     kernel.pdofOrigin, block, k))
                     for (std::size_t r = 0; r < k; ++r)
-                        block[j][r] = kKeptColumnOf[j] >= 0
-                                          ? values[kKeptColumnOf[j]][b + i + r]
-                                          : derived(j, b + i + r);
+                        block[int(EdrOutput::Pdof)][r] = derived(int(EdrOutput::Pdof), b + i + r);
                 ks.block(block, k);
             }
             ks.finish();

@@ -187,6 +187,37 @@ void chainBaseline(const EdrBlockConstants& k, const EdrBlockInputs& __restrict 
 }
 #endif
 
+// |dv_cg| and the PDOF as chainLane computes them, for the block loop's kept columns.
+[[gnu::always_inline]] inline bool derivedBlock(double ux, double uy, double origin,
+                                                double (&v)[5][kEdrBlock], std::size_t n)
+{
+    double far[kEdrBlock];
+    for (std::size_t i = 0; i < kEdrBlock; ++i) {
+        const double dvx = v[0][i], dvy = v[1][i];
+        const double dv2 = dvx * dvx + dvy * dvy;
+        v[2][i] = std::sqrt(dv2);
+        bool f;
+        v[3][i] = origin + atanPoly(ux * dvy - uy * dvx, ux * dvx + uy * dvy, f);
+        far[i] = f ? 1.0 : 0.0;
+    }
+    for (std::size_t i = n; i < kEdrBlock; ++i)
+        far[i] = 0.0;
+    return edrAllZero(far);
+}
+
+bool derivedBaseline(double ux, double uy, double origin, double (&v)[5][kEdrBlock], std::size_t n)
+{
+    return derivedBlock(ux, uy, origin, v, n);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target("avx2")]] bool derivedAvx2(double ux, double uy, double origin,
+                                         double (&v)[5][kEdrBlock], std::size_t n)
+{
+    return derivedBlock(ux, uy, origin, v, n);
+}
+#endif
+
 [[gnu::always_inline]] inline void macInnisColumn(double c, const double* __restrict l,
                                                   const double* __restrict wb,
                                                   const double* __restrict f, double* __restrict k2)
@@ -257,6 +288,16 @@ bool edrBlockAvx2Available()
 #else
     return false;
 #endif
+}
+
+bool edrDerivedBlock(EdrBlockIsa isa, double bestUx, double bestUy, double pdofOrigin,
+                     double (&v)[5][kEdrBlock], std::size_t n)
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (isa == EdrBlockIsa::Avx2)
+        return derivedAvx2(bestUx, bestUy, pdofOrigin, v, n);
+#endif
+    return derivedBaseline(bestUx, bestUy, pdofOrigin, v, n);
 }
 
 void edrChainBlock(EdrBlockIsa isa, const EdrBlockConstants& k, const EdrBlockInputs& __restrict in,

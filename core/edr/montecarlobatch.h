@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 namespace trajecta::core {
 
@@ -58,6 +59,19 @@ struct EdrBlockOutputs {
     alignas(64) double status[kEdrBlock]; ///< an EdrBlockStatus, as a double for the vectoriser
 };
 
+/// True when every x[i] of a block is +0.0 (its bits all zero). One OR of the bits over the
+/// block, which vectorises; a sum of the doubles, in order, had waited on each addition.
+[[gnu::always_inline]] inline bool edrAllZero(const double* x)
+{
+    std::uint64_t any = 0;
+    for (std::size_t i = 0; i < kEdrBlock; ++i) {
+        std::uint64_t bits;
+        std::memcpy(&bits, x + i, sizeof bits);
+        any |= bits;
+    }
+    return any == 0;
+}
+
 /// Which version of the block loop runs.
 enum class EdrBlockIsa { Baseline, Avx2 };
 
@@ -70,6 +84,13 @@ void edrMacInnisColumn(EdrBlockIsa isa, double c, const double* l, const double*
 /// A block's out = k f: a MacInnis k^2 whose length and wheelbase are constant, with
 /// k = (c l) wb, the product of edrMacInnisColumn in its order.
 void edrScaledColumn(EdrBlockIsa isa, double k, const double* f, double* out);
+
+/// A block's |dv_cg| and PDOF from its dv_cg, by the chain's own operations (the same bits):
+/// v[2] and v[3] from v[0] and v[1], over the whole block. Returns false when the PDOF's
+/// series does not apply to some sample i < n; v[3][i] is then not its PDOF, and the caller
+/// computes the block's PDOFs the reference's way.
+bool edrDerivedBlock(EdrBlockIsa isa, double bestUx, double bestUy, double pdofOrigin,
+                     double (&v)[5][kEdrBlock], std::size_t n);
 
 /// The chain over samples [0, n) of a block (n <= kEdrBlock).
 void edrChainBlock(EdrBlockIsa isa, const EdrBlockConstants& k, const EdrBlockInputs& in,
