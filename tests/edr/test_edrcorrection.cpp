@@ -1153,6 +1153,29 @@ void TestEdrCorrection::monteCarloSummaryLoopsMatchScalar()
             QCOMPARE(l[j], ls[j]);
             QCOMPARE(h[j], hs[j]);
         }
+        // |dv_cg| and the PDOF of a block from its dv_cg: the norm bit for bit, the PDOF the
+        // series' (to 1e-15 of atan2) within 5.7 degrees of the best direction; a sample
+        // beyond that before n makes the block the reference's, one past n does not.
+        {
+            const double ux = std::cos(0.3), uy = std::sin(0.3), origin = 0.3;
+            double b[5][kEdrBlock], base[5][kEdrBlock];
+            for (std::size_t i = 0; i < kEdrBlock; ++i) {
+                const double a = 0.3 + 0.09 * std::sin(0.37 * double(i)), r = 1.0 + 0.01 * i;
+                b[0][i] = r * std::cos(a);
+                b[1][i] = r * std::sin(a);
+            }
+            b[0][100] = -1.0; // 180 degrees away
+            b[1][100] = 0.0;
+            std::memcpy(base, b, sizeof b);
+            QVERIFY(edrDerivedBlock(isa, ux, uy, origin, b, 100));
+            QVERIFY(edrDerivedBlock(EdrBlockIsa::Baseline, ux, uy, origin, base, 100));
+            QVERIFY(!edrDerivedBlock(isa, ux, uy, origin, b, 101));
+            for (std::size_t i = 0; i < 100; ++i) {
+                QCOMPARE(b[2][i], std::sqrt(b[0][i] * b[0][i] + b[1][i] * b[1][i]));
+                QVERIFY(b[3][i] == base[3][i]);
+                QVERIFY(std::abs(b[3][i] - std::atan2(b[1][i], b[0][i])) < 1e-15);
+            }
+        }
         // Running sums in place, over lengths that leave every remainder of the eight-bin
         // step, on counts up to 2^24 (the sums stay below 2^32).
         for (std::size_t n : {0, 1, 7, 8, 9, 15, 16, 17, 63, 5120, 5123}) {
