@@ -1518,9 +1518,10 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
     // Fewer provisional bins for fewer samples: the counts (4 bytes a bin, output and
     // thread) were most of a 10^5-sample run's fixed cost; a bin then holds as many samples.
     const std::size_t pilotBins = std::clamp<std::size_t>(n / 16, 1024, kPilotBins);
+    // Sized here, zeroed by the thread that counts into them (firstChunk), in its own cache.
     sc.counts.resize(threads * kEdrOutputCount);
     for (auto& c : sc.counts)
-        c.assign(pilotBins, 0);
+        c.resize(pilotBins);
     sc.bestUx = kernel.bestU.x;
     sc.bestUy = kernel.bestU.y;
     sc.pdofOrigin = kernel.pdofOrigin;
@@ -1552,6 +1553,9 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
         const auto firstChunk = [&](unsigned t) {
             const std::size_t b = t * EdrMonteCarlo::kChunk;
             const std::size_t e = std::min(n, b + EdrMonteCarlo::kChunk);
+            for (int j = 0; j < kEdrOutputCount; ++j)
+                std::fill(sc.counts[t * kEdrOutputCount + j].begin(),
+                          sc.counts[t * kEdrOutputCount + j].end(), 0u);
             ValueSink sink{values, b};
             tallies[t] = runChunk(kernel, s.seed, t, b, e, sink);
             drawn.arrive_and_wait();
