@@ -22,9 +22,11 @@ trajecta_core_library(trajecta_edr
   analysis.h analysis.cpp
   casemap.h casemap.cpp)
 # The Monte Carlo's block loop: sqrt without errno vectorises (montecarlobatch.cpp calls no
-# other libm function, and sqrt stays correctly rounded).
+# other libm function, and sqrt stays correctly rounded); no fused multiply-add where a
+# version is compiled for AVX-512 (it rounds once where the reference rounds twice).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(montecarlobatch.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+  set_source_files_properties(montecarlobatch.cpp PROPERTIES COMPILE_OPTIONS
+                              "-fno-math-errno;-ffp-contract=off")
 endif()
 target_link_libraries(trajecta_edr
   PUBLIC trajecta_units trajecta_diagnostics trajecta_stats Threads::Threads)

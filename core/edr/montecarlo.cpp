@@ -277,9 +277,10 @@ struct Kernel {
         perSample = 0;
         for (const Sampler* p : drawOrder())
             perSample += !p || !p->constant() ? 1 : 0;
-        const bool avx2 = edrBlockAvx2Available();
-        isa = (loop == Loop::Auto || loop == Loop::Avx2) && avx2 ? EdrBlockIsa::Avx2
-                                                                 : EdrBlockIsa::Baseline;
+        const bool avx2 = edrBlockAvx2Available(), avx512 = edrBlockAvx512Available();
+        isa = (loop == Loop::Auto || loop == Loop::Avx512) && avx512 ? EdrBlockIsa::Avx512
+              : loop != Loop::Baseline && loop != Loop::Reference && avx2 ? EdrBlockIsa::Avx2
+                                                                          : EdrBlockIsa::Baseline;
         block.own = own;
         block.flip = flip;
         block.yawVaries = !yaw.constant();

@@ -97,9 +97,10 @@ struct EdrMonteCarloSettings {
     /// a normal or a truncated input takes a varying count of random numbers, so its run
     /// draws the block's inputs sample by sample (in the reference's order) and then runs
     /// the blocked chain. Reference forces sample by sample throughout, Baseline the blocks
-    /// without AVX2, Avx2 the blocks with AVX2 (Baseline without it). Every loop gives the
-    /// same bits: a test holds them to each other sample by sample.
-    enum class Loop { Auto, Reference, Baseline, Avx2 };
+    /// without AVX2, Avx2 the blocks with AVX2 (Baseline without it), Avx512 the blocks with
+    /// the chain on AVX-512's 32 registers (Avx2 without it; Auto's choice where it runs).
+    /// Every loop gives the same bits: a test holds them to each other sample by sample.
+    enum class Loop { Auto, Reference, Baseline, Avx2, Avx512 };
     Loop loop = Loop::Auto;
     /// Called from worker threads with the fraction done; return false to cancel.
     /// Must be thread-safe.

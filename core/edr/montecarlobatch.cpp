@@ -185,6 +185,21 @@ void chainBaseline(const EdrBlockConstants& k, const EdrBlockInputs& __restrict 
 {
     chainBlock(k, in, n, out);
 }
+
+// The same on 256-bit registers with AVX-512's 32 of them (GCC's preference; clang has no
+// such target option and chooses its own width). AVX-512 brings FMA, which this file is
+// compiled not to contract into (-ffp-contract=off, CMakeLists.txt).
+#if defined(__clang__)
+#define TRAJECTA_CHAIN_AVX512 "avx512f,avx512vl,avx512dq"
+#else
+#define TRAJECTA_CHAIN_AVX512 "avx512f,avx512vl,avx512dq,prefer-vector-width=256"
+#endif
+[[gnu::target(TRAJECTA_CHAIN_AVX512)]] void
+chainAvx512(const EdrBlockConstants& k, const EdrBlockInputs& __restrict in, std::size_t n,
+            EdrBlockOutputs& __restrict out)
+{
+    chainBlock(k, in, n, out);
+}
 #endif
 
 // |dv_cg| and the PDOF as chainLane computes them, for the block loop's kept columns.
@@ -262,7 +277,7 @@ void edrMacInnisColumn(EdrBlockIsa isa, double c, const double* l, const double*
                        const double* f, double* k2)
 {
 #if defined(__x86_64__) && defined(__GNUC__)
-    if (isa == EdrBlockIsa::Avx2) {
+    if (isa != EdrBlockIsa::Baseline) {
         macInnisAvx2(c, l, wb, f, k2);
         return;
     }
@@ -273,12 +288,22 @@ void edrMacInnisColumn(EdrBlockIsa isa, double c, const double* l, const double*
 void edrScaledColumn(EdrBlockIsa isa, double k, const double* f, double* out)
 {
 #if defined(__x86_64__) && defined(__GNUC__)
-    if (isa == EdrBlockIsa::Avx2) {
+    if (isa != EdrBlockIsa::Baseline) {
         scaledAvx2(k, f, out);
         return;
     }
 #endif
     scaledBaseline(k, f, out);
+}
+
+bool edrBlockAvx512Available()
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("avx512f") &&
+           __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq");
+#else
+    return false;
+#endif
 }
 
 bool edrBlockAvx2Available()
@@ -294,7 +319,7 @@ bool edrDerivedBlock(EdrBlockIsa isa, double bestUx, double bestUy, double pdofO
                      double (&v)[5][kEdrBlock], std::size_t n)
 {
 #if defined(__x86_64__) && defined(__GNUC__)
-    if (isa == EdrBlockIsa::Avx2)
+    if (isa != EdrBlockIsa::Baseline)
         return derivedAvx2(bestUx, bestUy, pdofOrigin, v, n);
 #endif
     return derivedBaseline(bestUx, bestUy, pdofOrigin, v, n);
@@ -304,6 +329,10 @@ void edrChainBlock(EdrBlockIsa isa, const EdrBlockConstants& k, const EdrBlockIn
                    std::size_t n, EdrBlockOutputs& __restrict out)
 {
 #if defined(__x86_64__) && defined(__GNUC__)
+    if (isa == EdrBlockIsa::Avx512) {
+        chainAvx512(k, in, n, out);
+        return;
+    }
     if (isa == EdrBlockIsa::Avx2) {
         chainAvx2(k, in, n, out);
         return;

@@ -72,11 +72,16 @@ struct EdrBlockOutputs {
     return any == 0;
 }
 
-/// Which version of the block loop runs.
-enum class EdrBlockIsa { Baseline, Avx2 };
+/// Which version of the block loop runs: SSE2, AVX2, or AVX2 with the chain compiled for
+/// AVX-512 (F, VL, DQ) on 256-bit registers, which has 32 of them where AVX2 has 16 (the
+/// chain's spills to the stack went down; its time by a sixth on the project's machine).
+/// Every other loop of Avx512 is Avx2's. The same bits with each.
+enum class EdrBlockIsa { Baseline, Avx2, Avx512 };
 
 /// True when this processor runs the AVX2 version.
 bool edrBlockAvx2Available();
+/// True when this processor runs the Avx512 version.
+bool edrBlockAvx512Available();
 
 /// A block's MacInnis k^2 = c l wb f, multiplied in that order.
 void edrMacInnisColumn(EdrBlockIsa isa, double c, const double* l, const double* wb,

@@ -251,7 +251,7 @@ void edrFlaggedSamples(EdrBlockIsa isa, const std::uint16_t* idx, std::size_t be
                        std::vector<std::uint32_t>& hits)
 {
 #if defined(TRAJECTA_EDR_X86)
-    if (isa == EdrBlockIsa::Avx2 && plan.arithmetic) {
+    if (isa != EdrBlockIsa::Baseline && plan.arithmetic) {
         flaggedAvx2(idx, begin, end, plan, hits);
         return;
     }
@@ -263,7 +263,7 @@ void edrFlaggedSamples(EdrBlockIsa isa, const std::uint16_t* idx, std::size_t be
 void edrRunningSums(EdrBlockIsa isa, std::uint32_t* counts, std::size_t n)
 {
 #if defined(TRAJECTA_EDR_X86)
-    if (isa == EdrBlockIsa::Avx2) {
+    if (isa != EdrBlockIsa::Baseline) {
         runningSumsAvx2(counts, n);
         return;
     }
@@ -296,7 +296,7 @@ void edrFineBins(EdrBlockIsa isa, const double* x, std::size_t n, double lo, dou
                  double last, std::uint16_t* idx, std::uint32_t* counts)
 {
 #if defined(TRAJECTA_EDR_X86)
-    if (isa == EdrBlockIsa::Avx2)
+    if (isa != EdrBlockIsa::Baseline)
         fineBinsAvx2(x, n, lo, scale, last, idx, counts);
     else
         fineBinsSse2(x, n, lo, scale, last, idx, counts);
@@ -309,7 +309,7 @@ void edrFineBins(EdrBlockIsa isa, const double* x, std::size_t n, double lo, dou
 void edrBlockExtremes(EdrBlockIsa isa, const double (&v)[5][kEdrBlock], double* lo, double* hi)
 {
 #if defined(TRAJECTA_EDR_X86)
-    if (isa == EdrBlockIsa::Avx2) {
+    if (isa != EdrBlockIsa::Baseline) {
         blockExtremesAvx2(v, lo, hi);
         return;
     }

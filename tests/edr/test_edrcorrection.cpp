@@ -1077,7 +1077,7 @@ void TestEdrCorrection::monteCarloBlocksMatchReference()
             QCOMPARE(want.failed, s.samples);
         if (variant == 5)
             QVERIFY(want.cut > 0 && want.failed > 0 && want.accepted > 0);
-        for (Loop loop : {Loop::Baseline, Loop::Avx2, Loop::Auto}) {
+        for (Loop loop : {Loop::Baseline, Loop::Avx2, Loop::Avx512, Loop::Auto}) {
             s.loop = loop;
             EdrMonteCarlo mc;
             const EdrMonteCarloResult got = mc.run(in, s);
