@@ -1452,7 +1452,16 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
             std::vector<std::uint32_t>& hits = f.hits;
             hits.clear();
             edrFlaggedSamples(isa, idx, begin, end, plans[j], hits);
-            for (const std::uint32_t k : hits) {
+            // The values' lines asked for 16 hits ahead: each is in memory, and the loop's
+            // branches kept few loads in flight.
+            const double* ahead = x ? x : sc.values[0].get();
+            for (std::size_t h = 0; h < hits.size(); ++h) {
+                if (h + 16 < hits.size()) {
+                    __builtin_prefetch(ahead + hits[h + 16]);
+                    if (!x)
+                        __builtin_prefetch(sc.values[1].get() + hits[h + 16]);
+                }
+                const std::uint32_t k = hits[h];
                 const std::uint8_t g = flags[idx[k]];
                 const double v = x ? x[k] : derived(j, k);
                 if (g & kStraddles)
