@@ -15,6 +15,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <vector>
+
 using namespace trajecta::core;
 
 namespace {
@@ -77,11 +80,16 @@ static void BM_EdrMonteCarlo(benchmark::State& state)
     }
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
+// With --benchmark_repetitions=N also the fastest repetition: on a shared virtual machine
+// the other tenants' work only ever adds time, so the minimum is the steadiest figure.
 BENCHMARK(BM_EdrMonteCarlo)
     ->Args({1000000, 0})
     ->Args({1000000, 1})
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+    ->UseRealTime()
+    ->ComputeStatistics("min", [](const std::vector<double>& v) {
+        return *std::min_element(v.begin(), v.end());
+    });
 
 static void BM_EdrMap(benchmark::State& state)
 {
