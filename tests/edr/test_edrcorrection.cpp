@@ -1125,8 +1125,9 @@ void TestEdrCorrection::monteCarloSummaryLoopsMatchScalar()
     const std::vector<std::uint16_t> idxAll = want;
     QCOMPARE(int(want[0]), 0);    // NaN
     QCOMPARE(int(want[1]), 5119); // +inf
-    for (EdrBlockIsa isa : {EdrBlockIsa::Baseline, EdrBlockIsa::Avx2}) {
-        if (isa == EdrBlockIsa::Avx2 && !edrBlockAvx2Available())
+    for (EdrBlockIsa isa : {EdrBlockIsa::Baseline, EdrBlockIsa::Avx2, EdrBlockIsa::Avx512}) {
+        if ((isa == EdrBlockIsa::Avx2 && !edrBlockAvx2Available()) ||
+            (isa == EdrBlockIsa::Avx512 && !edrBlockAvx512Available()))
             continue;
         std::vector<std::uint16_t> idx(x.size());
         std::vector<std::uint32_t> counts(5120, 0);
@@ -1152,6 +1153,22 @@ void TestEdrCorrection::monteCarloSummaryLoopsMatchScalar()
         for (int j = 0; j < 5; ++j) {
             QCOMPARE(l[j], ls[j]);
             QCOMPARE(h[j], hs[j]);
+        }
+        // The extremes at every position of the block: each lane of each accumulator.
+        for (std::size_t p = 0; p < kEdrBlock; ++p) {
+            for (int j = 0; j < 5; ++j)
+                for (std::size_t i = 0; i < kEdrBlock; ++i)
+                    v[j][i] = static_cast<double>(i % 7);
+            for (int j = 0; j < 5; ++j) {
+                v[j][p] = -5.0 - j;
+                v[j][(p + 37 * (j + 1)) % kEdrBlock] = 100.0 + j;
+                l[j] = inf;
+                h[j] = -inf;
+            }
+            edrBlockExtremes(isa, v, l, h);
+            for (int j = 0; j < 5; ++j)
+                QVERIFY2(l[j] == -5.0 - j && h[j] == 100.0 + j,
+                         qPrintable(QString("position %1, output %2").arg(p).arg(j)));
         }
         // |dv_cg| and the PDOF of a block from its dv_cg: the norm bit for bit, the PDOF the
         // series' (to 1e-15 of atan2) within 5.7 degrees of the best direction; a sample
