@@ -986,8 +986,8 @@ void advanceSearch(RankSearch& r, const std::vector<SearchScratch*>& parts, bool
 // Passes 3, 4, ...: gathers the samples of every search's bin that holds few enough, and
 // divides the others again, until every percentile is found.
 bool searchPasses(Workers& workers, const Kernel& kernel, const EdrMonteCarloSettings& s,
-                  unsigned threads, std::size_t n, std::vector<RankSearch>& searches, HistogramCounter& histograms,
-                  std::size_t& passes)
+                  unsigned threads, std::size_t n, std::vector<RankSearch>& searches,
+                  HistogramCounter& histograms, std::size_t& passes)
 {
     for (int pass = 0;; ++pass) {
         std::vector<RankSearch*> open;
@@ -1097,7 +1097,8 @@ void redrawnRun(Workers& workers, const Kernel& kernel, const EdrMonteCarloSetti
     HistogramCounter histograms(result, s.bins, threads);
     // Each pass of the searches draws the samples once more.
     result.cancelled =
-        !searchPasses(workers, kernel, s, threads, result.samples, searches, histograms, result.passes);
+        !searchPasses(workers, kernel, s, threads, result.samples, searches, histograms,
+                      result.passes);
 }
 
 // ---- Kept in memory: the summary from columns binned while sampling ----------------------

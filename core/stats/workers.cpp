@@ -24,15 +24,20 @@ inline void pause()
 #endif
 }
 
-// Returns once `word` no longer holds `old`: spinning for kSpin, then asleep.
+// Returns once `word` no longer holds `old`: spinning for kSpin, then asleep. The spinning
+// yields the processor now and then, for when there are more threads than processors (the
+// thread waited for may need this one's).
 template <class T> void awaitChange(const std::atomic<T>& word, T old)
 {
     const auto until = std::chrono::steady_clock::now() + kSpin;
     for (unsigned i = 1; word.load() == old; ++i) {
         pause();
-        if (i % 256 == 0 && std::chrono::steady_clock::now() > until) {
-            word.wait(old);
-            return;
+        if (i % 256 == 0) {
+            if (std::chrono::steady_clock::now() > until) {
+                word.wait(old);
+                return;
+            }
+            std::this_thread::yield();
         }
     }
 }
@@ -55,9 +60,8 @@ void Workers::record(std::exception_ptr e)
         m_error = std::move(e);
 }
 
-void Workers::loop(unsigned index)
+void Workers::loop(unsigned index, std::uint64_t seen)
 {
-    std::uint64_t seen = 0;
     for (;;) {
         awaitChange(m_phase, seen);
         seen = m_phase.load();
@@ -82,19 +86,20 @@ void Workers::runErased(unsigned threads, const void* job, Call call)
     threads = threads ? threads : 1;
     m_error = nullptr;
     if (threads > 1) {
+        // Missing threads first, waiting for the phase after the present one: should one
+        // fail to start, nothing has been published and the exception leaves from here.
+        while (m_threads.size() + 1 < threads) {
+            const auto index = static_cast<unsigned>(m_threads.size() + 1);
+            const std::uint64_t now = m_phase.load();
+            m_threads.emplace_back([this, index, now] { loop(index, now); });
+        }
         // The phase's fields are written before the phase number that publishes them, and
         // each thread reads them after it sees that number (sequentially consistent atomics).
         m_job = job;
         m_call = call;
         m_active = threads;
-        const std::size_t kept = std::max<std::size_t>(m_threads.size(), threads - 1);
-        m_pending.store(static_cast<unsigned>(kept));
+        m_pending.store(static_cast<unsigned>(m_threads.size()));
         m_phase.fetch_add(1);
-        // A thread started now starts from phase 0, so it runs (or skips) this phase too.
-        while (m_threads.size() < kept) {
-            const auto index = static_cast<unsigned>(m_threads.size() + 1);
-            m_threads.emplace_back([this, index] { loop(index); });
-        }
         m_phase.notify_all();
     }
     try {

@@ -4,9 +4,9 @@
 #pragma once
 
 // Threads kept between the parallel phases of a Monte Carlo run, and between runs. A run of
-// the EDR Monte Carlo has three such phases (the sampling and two of the summary); starting
-// and joining a thread for each took about 0.1 ms a phase on the project's machine, a
-// tenth of a 10^6-sample run on two cores. A kept thread waits for the next phase on an
+// the EDR Monte Carlo has two such phases (the sampling and the summary's scan); starting
+// and joining a thread for each phase took about 0.1 ms a phase on the project's machine,
+// a hundredth of a 10^6-sample run on two cores. A kept thread waits for the next phase on an
 // atomic word: spinning for half a millisecond (the phases of a run, and back-to-back runs,
 // follow within that), then asleep (a futex).
 //
@@ -33,7 +33,8 @@ public:
 
     /// Calls job(t) for every t in [0, threads), t = 0 on the calling thread and the others
     /// on kept threads (started when first needed), and returns when every call has
-    /// returned. The first exception a call throws is thrown here, once all have returned.
+    /// returned. The first exception a call throws is thrown here, once all have returned;
+    /// should a thread fail to start (std::system_error), no call is made.
     template <class Job> void run(unsigned threads, Job&& job)
     {
         using J = std::remove_reference_t<Job>;
@@ -48,7 +49,7 @@ public:
 private:
     using Call = void (*)(const void*, unsigned);
     void runErased(unsigned threads, const void* job, Call call);
-    void loop(unsigned index);
+    void loop(unsigned index, std::uint64_t seen);
     void record(std::exception_ptr e);
 
     std::vector<std::thread> m_threads; // thread i - 1 runs job(i)
