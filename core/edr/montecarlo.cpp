@@ -541,12 +541,6 @@ ChunkTally runChunkReference(const Kernel& kernel, std::uint64_t seed, std::uint
     return chunkTally(accepted, failed, cut, lo, hi);
 }
 
-// True when every sample of a whole block was accepted (accepted is +0.0, every other
-// status positive).
-bool allAccepted(const double* status)
-{
-    return edrAllZero(status);
-}
 
 // The same samples in blocks of kEdrBlock: the block's uniforms in one go, its inputs
 // one array each (drawBlock), the chain over the block (edrChainBlock, vectorised), then
@@ -586,7 +580,7 @@ ChunkTally runChunkBlocked(const Kernel& kernel, std::uint64_t seed, std::uint64
         // (sample by sample again when one is zero, whose sign the order decides) and the
         // sink taking the block at once when it can.
         if constexpr (requires { sink.block(out->v, n); }) {
-            if (n == kEdrBlock && allAccepted(out->status)) {
+            if (n == kEdrBlock && edrAllZero(out->status)) { // every sample accepted (0.0)
                 double l[kEdrOutputCount], h[kEdrOutputCount];
                 std::copy(lo, lo + kEdrOutputCount, l);
                 std::copy(hi, hi + kEdrOutputCount, h);
@@ -734,11 +728,11 @@ unsigned threadCount(unsigned requested, std::size_t chunks)
 // `work(thread, chunk, begin, end)`; progress is reported as done0 + share * (fraction of
 // this pass). `prologue(thread)` runs on each thread before its first chunk, and
 // `epilogue(thread)` after its last. False when the progress callback cancelled.
-struct NoPrologue {
+struct NoHook {
     void operator()(unsigned) const {}
 };
 
-template <class Work, class Prologue = NoPrologue, class Epilogue = NoPrologue>
+template <class Work, class Prologue = NoHook, class Epilogue = NoHook>
 bool sweep(Workers& workers, std::size_t n, unsigned threads, const EdrMonteCarloSettings& s,
            double done0, double share, Work&& work, std::size_t first = 0, Prologue&& prologue = {},
            Epilogue&& epilogue = {})
