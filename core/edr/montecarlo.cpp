@@ -1154,13 +1154,19 @@ struct ValueSink {
 };
 
 // Writes each accepted sample's kept columns and provisional bins from `w` on, and counts
-// the bins in this thread's counts.
+// the bins by group (bin >> shift) in this thread's 16-bit counts of the chunk, which
+// finish() adds to its 32-bit ones: a chunk has at most kChunk samples, so none overflows,
+// and the 16-bit counts of the five outputs (a few thousand groups at most) stay in the
+// first-level cache, where the 65535 bins' 32-bit counts did not.
 struct KeptSink {
     double* const* values;        // kKeptColumns
     std::uint16_t* const* bins;   // kEdrOutputCount
-    std::uint32_t* const* counts; // kEdrOutputCount, this thread's
+    std::uint16_t* const* near;   // kEdrOutputCount, this thread's counts of the chunk
+    std::uint32_t* const* counts; // kEdrOutputCount, this thread's counts
     const Binning* pilot;         // kEdrOutputCount
     EdrBlockIsa isa;
+    unsigned shift;
+    std::size_t groups;
     std::size_t w;
     bool writeValues = true; // false: the values are in the columns already (ValueSink)
     [[gnu::always_inline]] void operator()(const double* v)
@@ -1170,7 +1176,7 @@ struct KeptSink {
                 values[kKeptColumnOf[j]][w] = v[j];
             const std::size_t b = pilot[j](v[j]);
             bins[j][w] = static_cast<std::uint16_t>(b);
-            ++counts[j][b];
+            ++near[j][b >> shift];
         }
         ++w;
     }
@@ -1182,16 +1188,24 @@ struct KeptSink {
             if (kKeptColumnOf[j] >= 0 && writeValues)
                 streamCopy(values[kKeptColumnOf[j]] + w, v[j], n);
             const Binning& p = pilot[j];
-            edrFineBins(isa, v[j], n, p.lo, p.scale, p.last, idx, counts[j]);
+            edrFineBins(isa, v[j], n, p.lo, p.scale, p.last, shift, idx, near[j]);
             streamCopy(bins[j] + w, idx, n);
         }
         w += n;
     }
+    // The end of a chunk.
     void finish() const
     {
 #if defined(__SSE2__)
         _mm_sfence();
 #endif
+        for (int j = 0; j < kEdrOutputCount; ++j) {
+            std::uint16_t* __restrict c16 = near[j];
+            std::uint32_t* __restrict c32 = counts[j];
+            for (std::size_t g = 0; g < groups; ++g)
+                c32[g] += c16[g];
+            std::fill(c16, c16 + groups, std::uint16_t(0));
+        }
     }
 };
 
@@ -1210,6 +1224,15 @@ struct DerivedOutputs {
     }
 };
 
+// What the summary's scan finds for one output on one thread (summariseKept).
+struct ScanFound {
+    std::vector<std::uint64_t> counts;     // reported bins
+    std::vector<std::uint64_t> turns;      // the same four times, and kStraddles and kIgnore
+    std::vector<std::uint32_t> hits;       // the samples of straddling bins
+    std::vector<std::uint32_t> ranked;     // the samples of the ranks' groups
+    std::vector<std::uint32_t> rankedBin;  // and their bins, + (1 + their rank set) << 16
+};
+
 } // namespace
 
 // What a run keeps between runs: the columns (allocated once, not zero-filled: every element
@@ -1219,17 +1242,32 @@ struct EdrMonteCarlo::Scratch {
     std::array<std::unique_ptr<double[], FreeColumn>, kKeptColumns> values;
     std::array<std::unique_ptr<std::uint16_t[], FreeColumn>, kEdrOutputCount> bins;
     std::size_t capacity = 0;
-    std::vector<std::vector<std::uint32_t>> counts; // [thread * outputs + output][bin]
-    std::vector<std::uint8_t> flags;                // [output * bins + bin]
+    std::vector<std::vector<std::uint32_t>> counts; // [thread * outputs + output][group]
+    std::vector<std::vector<std::uint16_t>> near;   // the same, a chunk's
+    std::vector<std::uint8_t> roles;                // [output * groups + group]
+    std::vector<std::uint16_t> codes;               // [output * bins + bin], candidates'
+    std::vector<std::uint16_t> candidates;          // [thread][kScanBatch + 16]
+    // [thread * outputs + output]: kept so that each run reuses the memory (freed, it was
+    // given back to the system and faulted in again, a tenth of a run in clearing pages)
+    std::vector<ScanFound> found;
     std::size_t kept = 0;                           // accepted samples of the last run
     double bestUx = 1.0, bestUy = 0.0, pdofOrigin = 0.0;
 };
 
 namespace {
 
-// A provisional bin's fate in the summary's scan: bit 0 set when its samples are binned one
-// by one; bit 1 + s when it holds a percentile's rank and its samples go to bucket s.
-constexpr std::uint8_t kStraddles = 1;
+// A group of provisional bins in the summary: bit 0 (kMixed) set when the group's count
+// cannot go to one reported bin, and its samples are placed by their bins; bit 1 + s when
+// it holds a percentile's rank and its samples go to rank set s.
+constexpr std::uint8_t kMixed = 1;
+// What the scan does with a candidate, by its provisional bin (a code of 16 bits): the
+// reported bin it counts in (bits 0 to 13), or kStraddles (binned by value) or kIgnore (its
+// group's count is placed already), past the last reported bin; in bits 14 and 15, 1 + the
+// rank set it goes to, if any.
+constexpr int kMaxReportedBins = 10000; // the case format's limit (edr/rules.cpp)
+constexpr unsigned kRankShift = 14;
+// Samples a step of the scan: their candidates' numbers fit the first-level cache.
+constexpr std::size_t kScanBatch = 4096;
 
 // The bounds of the values provisional bins can hold, within [lo, hi] (the column's
 // extremes): b <= (v - l) scale < b + 1 with two roundings, so v lies within 3 ulps of
@@ -1256,8 +1294,8 @@ struct BinBounds {
 };
 
 
-// The samples of one output in the bins below b, from each thread's running sums of its
-// counts (edrRunningSums): prefix[b], b = 0 .. bins.
+// The samples of one output in the groups below g, from each thread's running sums of its
+// counts (edrRunningSums): prefix[g], g = 0 .. groups.
 struct RunningSums {
     const std::vector<std::vector<std::uint32_t>>& counts; // [thread * outputs + output]
     unsigned threads;
@@ -1266,16 +1304,16 @@ struct RunningSums {
         : counts(c), threads(t), j(output)
     {
     }
-    std::uint64_t operator[](std::size_t b) const
+    std::uint64_t operator[](std::size_t g) const
     {
-        if (b == 0)
+        if (g == 0)
             return 0;
         std::uint64_t sum = 0;
         for (unsigned t = 0; t < threads; ++t)
-            sum += counts[t * kEdrOutputCount + j][b - 1];
+            sum += counts[t * kEdrOutputCount + j][g - 1];
         return sum;
     }
-    /// The first b in [from, to) with prefix[b] > v, or `to` (prefix is nondecreasing).
+    /// The first g in [from, to) with prefix[g] > v, or `to` (prefix is nondecreasing).
     std::size_t firstAbove(std::size_t from, std::size_t to, std::uint64_t v) const
     {
         while (from < to) {
@@ -1289,23 +1327,29 @@ struct RunningSums {
     }
 };
 
-// The summary of the kept columns (see above). `sc.counts` are each thread's provisional
-// counts as running sums (edrRunningSums); `d` of each output holds its best estimate and
-// extremes.
+// The summary of the kept columns (see above). `sc.counts` are each thread's counts of the
+// provisional bins by group (bin >> shift), as running sums (edrRunningSums); `d` of each
+// output holds its best estimate and extremes.
 void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
                    const std::array<Binning, kEdrOutputCount>& pilot, int bins, unsigned threads,
-                   EdrBlockIsa isa)
+                   unsigned shift, EdrBlockIsa isa)
 {
     const std::size_t n = result.accepted;
     if (n == 0)
         return;
     const std::size_t pilotBins = static_cast<std::size_t>(pilot[0].last) + 1;
+    const std::size_t width = std::size_t(1) << shift; // bins a group
+    const std::size_t groups = ((pilotBins - 1) >> shift) + 1;
     const std::array<std::size_t, 3> ranks = percentileRanks(n);
     std::vector<CoarseBin> coarseOf;
-    std::array<RankBins, kEdrOutputCount> rb;
+    std::array<RankBins, kEdrOutputCount> rg; // the ranks' groups, the samples below them
     std::array<std::array<int, 3>, kEdrOutputCount> slot{};
     const std::size_t coarse = static_cast<std::size_t>(std::max(bins, 1));
-    sc.flags.assign(kEdrOutputCount * pilotBins, 0);
+    const auto straddles = static_cast<std::uint16_t>(coarse);
+    const auto ignore = static_cast<std::uint16_t>(coarse + 1);
+    sc.roles.assign(kEdrOutputCount * groups, 0);
+    if (sc.codes.size() < kEdrOutputCount * pilotBins) // read only where written (candidates')
+        sc.codes.resize(kEdrOutputCount * pilotBins);
     for (int j = 0; j < kEdrOutputCount; ++j) {
         std::size_t sub = 1;
         const Binning fine = fineBinning(result.outputs[j], bins, sub);
@@ -1313,180 +1357,303 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
     }
     const unsigned parts = std::clamp<unsigned>(
         static_cast<unsigned>(std::min<std::size_t>(threads, n / 65536)), 1, threads);
-    // The scan's test for each output (EdrScanPlan): the reported bins' edges in provisional
-    // bins, with a margin of two bins on each side. Where the edges are too close together
-    // for it, every bin is checked and every flag loaded.
+    // The scan's test for each output (EdrScanPlan): the reported bins' edges in groups,
+    // with a margin of two bins on each side. Where the edges are too close together for
+    // it (its window would pass half the groups), every group is checked and every sample
+    // is a candidate.
     std::array<EdrScanPlan, kEdrOutputCount> plans;
     std::array<bool, kEdrOutputCount> planned{};
     std::array<double, kEdrOutputCount> origin{}, spacing{}; // the edges: origin + k spacing
-    std::array<std::vector<std::uint16_t>, kEdrOutputCount> flagged; // each output's flagged bins
+    std::array<std::vector<std::uint16_t>, kEdrOutputCount> looked; // each output's groups to look at
+    const double groupsPerBin = 1.0 / static_cast<double>(width);
     for (int j = 0; j < kEdrOutputCount; ++j) {
         const EdrDistribution& d = result.outputs[j];
-        origin[j] = (d.min - pilot[j].lo) * pilot[j].scale;
-        spacing[j] = (d.max - d.min) / static_cast<double>(coarse) * pilot[j].scale;
-        constexpr double kMargin = 2.0;
-        planned[j] = spacing[j] > 8.0 * (1.0 + 2.0 * kMargin) && std::isfinite(spacing[j]) &&
-                     pilotBins >= 2;
+        origin[j] = (d.min - pilot[j].lo) * pilot[j].scale * groupsPerBin;
+        spacing[j] = (d.max - d.min) / static_cast<double>(coarse) * pilot[j].scale * groupsPerBin;
+        const double margin = 2.0 * groupsPerBin;
+        planned[j] = spacing[j] > 2.0 * (1.0 + 2.0 * margin) && std::isfinite(spacing[j]) &&
+                     groups >= 2;
         if (planned[j])
-            plans[j] = edrScanPlan(origin[j], spacing[j], kMargin);
-        plans[j].flags = sc.flags.data() + j * pilotBins;
+            plans[j] = edrScanPlan(origin[j], spacing[j], margin, shift);
+        plans[j].shift = shift;
     }
-    // Each output's bins sorted into those whose count goes to one reported bin and those to
-    // scan, from the running sums: a few hundred bins an output, on this thread. With a plan,
-    // only the bins within three of each edge (and the end bins, which reach to the
-    // extremes) are checked one by one; each run of bins between them maps to one reported
+    // Each output's groups sorted into those whose count goes to one reported bin and those
+    // to look at, from the running sums: a few hundred groups an output, on this thread. With
+    // a plan, only the groups within two of each edge (and the end groups, which reach to the
+    // extremes) are checked one by one; each run of groups between them maps to one reported
     // bin (the binning is monotonic and no edge lies within), which its first and last
-    // bins' bounds confirm, and adds its count there. A run that is not confirmed is
-    // checked bin by bin.
+    // groups' bounds confirm, and adds its count there. A run that is not confirmed is
+    // checked group by group. A mixed group's bins get their targets: their reported bin,
+    // or kStraddles when their bounds hold an edge.
     for (int j = 0; j < kEdrOutputCount; ++j) {
         const RunningSums prefix(sc.counts, threads, j);
-        const auto count = [&prefix](std::size_t b) { return prefix[b + 1] - prefix[b]; };
+        const auto count = [&prefix](std::size_t g) { return prefix[g + 1] - prefix[g]; };
         EdrDistribution& d = result.outputs[j];
         const CoarseBin& coarseBin = coarseOf[static_cast<std::size_t>(j)];
         d.histogram.counts.assign(coarse, 0);
-        std::uint8_t* flags = sc.flags.data() + j * pilotBins;
+        std::uint8_t* roles = sc.roles.data() + j * groups;
+        std::uint16_t* codes = sc.codes.data() + j * pilotBins;
         const BinBounds bounds(pilot[j], d.min, d.max);
-        const auto check = [&](std::size_t b) {
-            if (count(b) == 0)
+        const auto binsOf = [&](std::size_t g) {
+            return std::pair{g * width, std::min((g + 1) * width, pilotBins)}; // [first, end)
+        };
+        const auto groupBounds = [&](std::size_t g) {
+            const auto [b0, b1] = binsOf(g);
+            return std::pair{bounds(b0).first, bounds(b1 - 1).second};
+        };
+        const auto check = [&](std::size_t g) {
+            if (count(g) == 0)
                 return;
-            const auto [l, h] = bounds(b);
+            const auto [l, h] = groupBounds(g);
             const std::size_t cl = coarseBin(l), ch = coarseBin(h);
-            if (cl == ch)
-                d.histogram.counts[cl] += count(b);
-            else {
-                flags[b] = kStraddles;
-                flagged[j].push_back(static_cast<std::uint16_t>(b));
+            if (cl == ch) {
+                d.histogram.counts[cl] += count(g);
+                return;
+            }
+            roles[g] |= kMixed;
+            looked[j].push_back(static_cast<std::uint16_t>(g));
+            const auto [b0, b1] = binsOf(g);
+            for (std::size_t b = b0; b < b1; ++b) {
+                const auto [lb, hb] = bounds(b);
+                const std::size_t tl = coarseBin(lb);
+                codes[b] = tl == coarseBin(hb) ? static_cast<std::uint16_t>(tl) : straddles;
             }
         };
-        const auto checkRun = [&](std::size_t b0, std::size_t b1) { // [b0, b1)
-            const std::uint64_t below = prefix[b0], sum = prefix[b1] - below;
+        const auto checkRun = [&](std::size_t g0, std::size_t g1) { // [g0, g1)
+            const std::uint64_t below = prefix[g0], sum = prefix[g1] - below;
             if (sum == 0)
                 return;
-            // The run's first and last bins that hold samples.
-            const std::size_t first = prefix.firstAbove(b0 + 1, b1 + 1, below) - 1;
-            const std::size_t last = prefix.firstAbove(b0, b1 + 1, prefix[b1] - 1) - 1;
-            const std::size_t cl = coarseBin(bounds(first).first);
-            if (cl == coarseBin(bounds(last).second))
+            // The run's first and last groups that hold samples.
+            const std::size_t first = prefix.firstAbove(g0 + 1, g1 + 1, below) - 1;
+            const std::size_t last = prefix.firstAbove(g0, g1 + 1, prefix[g1] - 1) - 1;
+            const std::size_t cl = coarseBin(groupBounds(first).first);
+            if (cl == coarseBin(groupBounds(last).second))
                 d.histogram.counts[cl] += sum;
             else
-                for (std::size_t b = first; b <= last; ++b)
-                    check(b);
+                for (std::size_t g = first; g <= last; ++g)
+                    check(g);
         };
         if (!planned[j])
-            for (std::size_t b = 0; b < pilotBins; ++b)
-                check(b);
+            for (std::size_t g = 0; g < groups; ++g)
+                check(g);
         else {
-            // The bins around each edge, origin + k spacing, three bins to each side.
+            // The groups around each edge, origin + k spacing, two groups to each side.
             std::size_t run = 1;
             check(0);
-            const double top = static_cast<double>(pilotBins - 1);
+            const double top = static_cast<double>(groups - 1);
             for (std::size_t k = 0; k <= coarse; ++k) {
                 const double at = origin[j] + static_cast<double>(k) * spacing[j];
-                const double from = std::clamp(std::floor(at) - 3.0, 1.0, top);
-                const double to = std::clamp(std::floor(at) + 4.0, 1.0, top); // exclusive
-                const auto b0 = std::max(run, static_cast<std::size_t>(from));
-                const auto b1 = static_cast<std::size_t>(to);
-                if (b0 >= b1)
+                const double from = std::clamp(std::floor(at) - 2.0, 1.0, top);
+                const double to = std::clamp(std::floor(at) + 3.0, 1.0, top); // exclusive
+                const auto g0 = std::max(run, static_cast<std::size_t>(from));
+                const auto g1 = static_cast<std::size_t>(to);
+                if (g0 >= g1)
                     continue;
-                checkRun(run, b0);
-                for (std::size_t b = b0; b < b1; ++b)
-                    check(b);
-                run = b1;
+                checkRun(run, g0);
+                for (std::size_t g = g0; g < g1; ++g)
+                    check(g);
+                run = g1;
             }
-            checkRun(run, pilotBins - 1);
-            check(pilotBins - 1);
+            checkRun(run, groups - 1);
+            check(groups - 1);
         }
-        for (int q = 0; q < 3; ++q) { // the last b with prefix[b] <= rank
-            rb[j].bin[q] = prefix.firstAbove(0, pilotBins + 1, ranks[q]) - 1;
-            rb[j].before[q] = prefix[rb[j].bin[q]];
+        for (int q = 0; q < 3; ++q) { // the last g with prefix[g] <= rank
+            rg[j].bin[q] = prefix.firstAbove(0, groups + 1, ranks[q]) - 1;
+            rg[j].before[q] = prefix[rg[j].bin[q]];
         }
         for (int q = 0, s = -1; q < 3; ++q) {
-            s += q == 0 || rb[j].bin[q] != rb[j].bin[q - 1] ? 1 : 0;
+            s += q == 0 || rg[j].bin[q] != rg[j].bin[q - 1] ? 1 : 0;
             slot[j][q] = s;
-            flags[rb[j].bin[q]] |= static_cast<std::uint8_t>(2u << s);
-            flagged[j].push_back(static_cast<std::uint16_t>(rb[j].bin[q]));
+            roles[rg[j].bin[q]] |= static_cast<std::uint8_t>(2u << s);
+            looked[j].push_back(static_cast<std::uint16_t>(rg[j].bin[q]));
         }
     }
-    // The plans checked on the flagged bins themselves: the scan uses a plan only where its
-    // test passes every one.
+    // The plans checked on the groups to look at themselves: the scan uses a plan only where
+    // its test passes every one.
+    sc.candidates.resize(parts * (kScanBatch + 16));
     for (int j = 0; j < kEdrOutputCount; ++j) {
         EdrScanPlan& plan = plans[j];
         if (!planned[j])
             continue;
+        const std::uint8_t* roles = sc.roles.data() + j * groups;
         for (int q = 0; q < 3; ++q)
-            plan.extra[q] = static_cast<std::uint16_t>(rb[j].bin[q]);
-        std::vector<std::uint16_t>& bins = flagged[j];
-        // Whole steps of the vectorised loop (its remainder loads every flag).
-        while (!bins.empty() && bins.size() % 16 != 0)
-            bins.push_back(bins.front());
+            plan.extra[q] = static_cast<std::uint16_t>(rg[j].bin[q]);
+        plan.extra[3] = static_cast<std::uint16_t>(roles[0] ? 0 : rg[j].bin[0]);
+        plan.extra[4] = static_cast<std::uint16_t>(roles[groups - 1] ? groups - 1 : rg[j].bin[0]);
+        // A bin of each group, in whole steps of the vectorised loop.
+        std::vector<std::uint16_t> probe;
+        for (std::uint16_t g : looked[j])
+            probe.push_back(static_cast<std::uint16_t>(std::size_t(g) << shift));
+        while (probe.size() % 16 != 0)
+            probe.push_back(probe.front());
         plan.arithmetic = true;
-        std::vector<std::uint32_t> found;
-        edrFlaggedSamples(isa, bins.data(), 0, bins.size(), plan, found);
-        plan.arithmetic = found.size() == bins.size();
+        std::vector<std::uint16_t> passed(probe.size() + 16);
+        plan.arithmetic =
+            edrCandidates(isa, probe.data(), 0, probe.size(), plan, passed.data()) == probe.size();
     }
-    // The scan, the samples split between the threads.
-    struct Found {
-        std::vector<std::uint64_t> counts;
-        std::vector<double> bucket[3];
-        std::vector<std::uint32_t> hits;
-    };
-    std::vector<Found> found(parts * kEdrOutputCount);
+    // The codes of the other groups the scan takes samples of: those that pass the test (all
+    // without it) and the ranks' groups, whose counts are placed already; and the ranks'.
+    for (int j = 0; j < kEdrOutputCount; ++j) {
+        const std::uint8_t* roles = sc.roles.data() + j * groups;
+        std::uint16_t* codes = sc.codes.data() + j * pilotBins;
+        for (std::size_t g = 0; g < groups; ++g) {
+            if (roles[g] & kMixed)
+                continue;
+            const std::size_t b0 = g * width, b1 = std::min(b0 + width, pilotBins);
+            if (roles[g] || !plans[j].arithmetic ||
+                edrScanCandidate(plans[j], static_cast<std::uint16_t>(b0)))
+                std::fill(codes + b0, codes + b1, ignore);
+        }
+        for (int q = 0; q < 3; ++q) {
+            const std::size_t b0 = rg[j].bin[q] * width, b1 = std::min(b0 + width, pilotBins);
+            for (std::size_t b = b0; b < b1; ++b)
+                codes[b] = static_cast<std::uint16_t>((codes[b] & ((1u << kRankShift) - 1)) |
+                                                      ((slot[j][q] + 1u) << kRankShift));
+        }
+    }
+    // The scan, the samples split between the threads: each candidate's group and bin say
+    // where it goes; the straddling bins' samples are binned by value, and the ranks'
+    // groups' samples are kept for the order statistics.
+    if (sc.found.size() < parts * kEdrOutputCount)
+        sc.found.resize(parts * kEdrOutputCount);
+    std::vector<ScanFound>& found = sc.found;
     const DerivedOutputs derived{sc.values[0].get(), sc.values[1].get(), sc.bestUx, sc.bestUy,
                                  sc.pdofOrigin};
+    const auto valueOf = [&](int j, std::size_t k) {
+        const double* x = kKeptColumnOf[j] >= 0 ? sc.values[kKeptColumnOf[j]].get() : nullptr;
+        return x ? x[k] : derived(j, k);
+    };
     sc.workers.run(parts, [&](unsigned t) {
         const std::size_t begin = n * t / parts, end = n * (t + 1) / parts;
+        std::uint16_t* candidates = sc.candidates.data() + t * (kScanBatch + 16);
         for (int j = 0; j < kEdrOutputCount; ++j) {
-            Found& f = found[t * kEdrOutputCount + j];
+            ScanFound& f = found[t * kEdrOutputCount + j];
+            // Four counts a bin, taken in turn: most candidates count in the two bins on
+            // either side of an edge, and each increment waited for the last.
+            const std::size_t stride = coarse + 2;
+            f.turns.assign(4 * stride, 0);
+            f.hits.clear();
+            f.ranked.clear();
+            f.rankedBin.clear();
+            std::uint64_t* __restrict turns = f.turns.data();
+            const std::uint16_t* __restrict codes = sc.codes.data() + j * pilotBins;
+            const std::uint16_t* __restrict idx = sc.bins[j].get();
+            const EdrScanPlan plan = plans[j];
+            const unsigned straddling = straddles;
+            for (std::size_t i = begin; i < end; i += kScanBatch) {
+                const std::size_t m =
+                    edrCandidates(isa, idx, i, std::min(end, i + kScanBatch), plan, candidates);
+                // The straddling and ranked ones appended without a branch.
+                std::size_t nh = f.hits.size(), nr = f.ranked.size();
+                f.hits.resize(nh + m);
+                f.ranked.resize(nr + m);
+                f.rankedBin.resize(nr + m);
+                std::uint32_t* __restrict hits = f.hits.data();
+                std::uint32_t* __restrict ranked = f.ranked.data();
+                std::uint32_t* __restrict rankedBin = f.rankedBin.data();
+                for (std::size_t c = 0; c < m; ++c) {
+                    const auto k = static_cast<std::uint32_t>(i + candidates[c]);
+                    const std::uint32_t b = idx[k];
+                    const std::uint32_t code = codes[b];
+                    const std::uint32_t to = code & ((1u << kRankShift) - 1), set = code >> kRankShift;
+                    ++turns[(c & 3) * stride + to];
+                    hits[nh] = k;
+                    nh += to == straddling ? 1 : 0;
+                    ranked[nr] = k;
+                    rankedBin[nr] = b | set << 16;
+                    nr += set != 0 ? 1 : 0;
+                }
+                f.hits.resize(nh);
+                f.ranked.resize(nr);
+                f.rankedBin.resize(nr);
+            }
             f.counts.assign(coarse, 0);
-            const std::uint8_t* flags = sc.flags.data() + j * pilotBins;
-            const std::uint16_t* idx = sc.bins[j].get();
+            for (std::size_t r = 0; r < 4; ++r)
+                for (std::size_t b = 0; b < coarse; ++b)
+                    f.counts[b] += turns[r * stride + b];
+            // The straddling samples' values, whose loads miss the cache: their lines asked
+            // for 16 hits ahead.
             const double* x = kKeptColumnOf[j] >= 0 ? sc.values[kKeptColumnOf[j]].get() : nullptr;
-            // First the flagged samples' numbers (0.2 % of the samples for IPTM recorder
-            // A), then their values, whose loads miss the cache but no longer wait for each
-            // other.
-            std::vector<std::uint32_t>& hits = f.hits;
-            hits.clear();
-            edrFlaggedSamples(isa, idx, begin, end, plans[j], hits);
-            // The values' lines asked for 16 hits ahead: each is in memory, and the loop's
-            // branches kept few loads in flight.
             const double* ahead = x ? x : sc.values[0].get();
+            const std::vector<std::uint32_t>& hits = f.hits;
             for (std::size_t h = 0; h < hits.size(); ++h) {
                 if (h + 16 < hits.size()) {
                     __builtin_prefetch(ahead + hits[h + 16]);
                     if (!x)
                         __builtin_prefetch(sc.values[1].get() + hits[h + 16]);
                 }
-                const std::uint32_t k = hits[h];
-                const std::uint8_t g = flags[idx[k]];
-                const double v = x ? x[k] : derived(j, k);
-                if (g & kStraddles)
-                    ++f.counts[coarseOf[j](v)];
-                if (g >> 1)
-                    f.bucket[std::countr_zero(static_cast<unsigned>(g >> 1))].push_back(v);
+                ++f.counts[coarseOf[j](valueOf(j, hits[h]))];
             }
         }
     });
-    std::vector<double> all;
+    // The order statistics: each rank's bin within its group, from the kept samples' bins
+    // (one pass, without a branch: which set a sample is in was a branch mispredicted a
+    // third of the time), then the values of that bin's samples, their lines asked for 8
+    // ahead (each a miss). The outputs split between the threads.
+    const auto orderStatistics = [&](int j) {
+        EdrDistribution& d = result.outputs[j];
+        const RunningSums prefix(sc.counts, threads, j);
+        // The first bin of each set's group, less its place in inGroup.
+        std::array<std::size_t, 4> base{};
+        for (int q = 0; q < 3; ++q)
+            base[1 + slot[j][q]] = rg[j].bin[q] * width - slot[j][q] * width;
+        std::vector<std::uint64_t> inGroup(3 * width, 0);
+        for (unsigned t = 0; t < parts; ++t)
+            for (std::uint32_t b : found[t * kEdrOutputCount + j].rankedBin)
+                ++inGroup[(b & 0xffffu) - base[b >> 16]];
+        std::array<std::uint32_t, 3> want{}; // each rank's bin, as rankedBin holds it
+        std::array<std::size_t, 3> within{}; // and its rank among that bin's samples
+        for (int q = 0; q < 3; ++q) {
+            const int s = slot[j][q];
+            const std::size_t g = rg[j].bin[q];
+            const std::uint64_t* counts = inGroup.data() + s * width;
+            std::uint64_t total = 0;
+            for (std::size_t b = 0; b < width; ++b)
+                total += counts[b];
+            std::size_t k = ranks[q] - rg[j].before[q];
+            if (total != prefix[g + 1] - prefix[g] || k >= total)
+                throw std::logic_error("EDR Monte Carlo: a kept group lost samples");
+            std::size_t bin = 0;
+            while (k >= counts[bin])
+                k -= counts[bin++];
+            want[q] = static_cast<std::uint32_t>((s + 1u) << 16 | (g * width + bin));
+            within[q] = k;
+        }
+        std::array<std::vector<std::uint32_t>, 3> samples;
+        for (unsigned t = 0; t < parts; ++t) {
+            const ScanFound& f = found[t * kEdrOutputCount + j];
+            for (std::size_t r = 0; r < f.ranked.size(); ++r)
+                for (int q = 0; q < 3; ++q)
+                    if (f.rankedBin[r] == want[q])
+                        samples[q].push_back(f.ranked[r]);
+        }
+        const double* x = kKeptColumnOf[j] >= 0 ? sc.values[kKeptColumnOf[j]].get() : nullptr;
+        double* targets[3] = {&d.p05, &d.p50, &d.p95};
+        for (int q = 0; q < 3; ++q) {
+            const std::vector<std::uint32_t>& k = samples[q];
+            std::vector<double> v(k.size());
+            for (std::size_t h = 0; h < k.size(); ++h) {
+                if (h + 8 < k.size()) {
+                    __builtin_prefetch((x ? x : sc.values[0].get()) + k[h + 8]);
+                    if (!x)
+                        __builtin_prefetch(sc.values[1].get() + k[h + 8]);
+                }
+                v[h] = valueOf(j, k[h]);
+            }
+            std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(within[q]), v.end());
+            *targets[q] = v[within[q]];
+        }
+    };
     for (int j = 0; j < kEdrOutputCount; ++j) {
         EdrDistribution& d = result.outputs[j];
         for (unsigned t = 0; t < parts; ++t)
             for (std::size_t b = 0; b < coarse; ++b)
                 d.histogram.counts[b] += found[t * kEdrOutputCount + j].counts[b];
-        double* targets[3] = {&d.p05, &d.p50, &d.p95};
-        for (int q = 0; q < 3; ++q) {
-            all.clear();
-            for (unsigned t = 0; t < parts; ++t) {
-                const std::vector<double>& b = found[t * kEdrOutputCount + j].bucket[slot[j][q]];
-                all.insert(all.end(), b.begin(), b.end());
-            }
-            const std::size_t k = ranks[q] - rb[j].before[q];
-            const RunningSums prefix(sc.counts, threads, j);
-            if (all.size() != prefix[rb[j].bin[q] + 1] - prefix[rb[j].bin[q]] || k >= all.size())
-                throw std::logic_error("EDR Monte Carlo: a kept bin lost samples");
-            std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k), all.end());
-            *targets[q] = all[k];
-        }
     }
+    sc.workers.run(parts, [&](unsigned t) {
+        for (int j = static_cast<int>(t); j < kEdrOutputCount; j += static_cast<int>(parts))
+            orderStatistics(j);
+    });
 }
 
 // Moves the chunks' accepted samples together in chunk order (independent of the threads).
@@ -1520,13 +1687,33 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
         }
         sc.capacity = n;
     }
-    // Fewer provisional bins for fewer samples: the counts (4 bytes a bin, output and
-    // thread) were most of a 10^5-sample run's fixed cost; a bin then holds as many samples.
+    // Fewer provisional bins for fewer samples: their counts (when they were counted bin by
+    // bin, 4 bytes a bin, output and thread) were most of a 10^5-sample run's fixed cost; a
+    // bin then holds as many samples.
     const std::size_t pilotBins = std::clamp<std::size_t>(n / 16, 1024, kPilotBins);
+    // The bins counted by groups of 2^shift: at most kMaxGroups of them, so that the five
+    // outputs' counts stay in the first-level cache (16-bit counts, 8 kB an output, of
+    // which the samples touch less than half), while a reported bin still spans at least
+    // kMinGroupsPerBin groups (the scan's candidates are about 1.2 groups in each reported
+    // bin's). A reported bin spans at least pilotBins / (3 bins) provisional bins: the
+    // provisional range is chunk 0's widened by its spread on each side, and the reported
+    // one holds chunk 0's. 2048 and 8192 groups were slower than 4096 (recorder A, 10^6).
+    constexpr std::size_t kMaxGroups = 4096;
+    constexpr double kMinGroupsPerBin = 12.0;
+    const double binsPerReported =
+        static_cast<double>(pilotBins) / (3.0 * static_cast<double>(std::max(s.bins, 1)));
+    unsigned shift = 0;
+    while (shift < 6 && ((pilotBins - 1) >> shift) + 1 > kMaxGroups &&
+           binsPerReported / static_cast<double>(std::size_t(2) << shift) >= kMinGroupsPerBin)
+        ++shift;
+    const std::size_t groups = ((pilotBins - 1) >> shift) + 1;
     // Sized here, zeroed by the thread that counts into them (firstChunk), in its own cache.
     sc.counts.resize(threads * kEdrOutputCount);
     for (auto& c : sc.counts)
-        c.resize(pilotBins);
+        c.resize(groups);
+    sc.near.resize(threads * kEdrOutputCount);
+    for (auto& c : sc.near)
+        c.resize(groups);
     sc.bestUx = kernel.bestU.x;
     sc.bestUy = kernel.bestU.y;
     sc.pdofOrigin = kernel.pdofOrigin;
@@ -1540,6 +1727,12 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
         std::array<std::uint32_t*, kEdrOutputCount> c;
         for (int j = 0; j < kEdrOutputCount; ++j)
             c[j] = sc.counts[t * kEdrOutputCount + j].data();
+        return c;
+    };
+    const auto nearOf = [&](unsigned t) {
+        std::array<std::uint16_t*, kEdrOutputCount> c;
+        for (int j = 0; j < kEdrOutputCount; ++j)
+            c[j] = sc.near[t * kEdrOutputCount + j].data();
         return c;
     };
     std::vector<ChunkTally> tallies(chunks);
@@ -1558,15 +1751,20 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
         const auto firstChunk = [&](unsigned t) {
             const std::size_t b = t * EdrMonteCarlo::kChunk;
             const std::size_t e = std::min(n, b + EdrMonteCarlo::kChunk);
-            for (int j = 0; j < kEdrOutputCount; ++j)
+            for (int j = 0; j < kEdrOutputCount; ++j) {
                 std::fill(sc.counts[t * kEdrOutputCount + j].begin(),
                           sc.counts[t * kEdrOutputCount + j].end(), 0u);
+                std::fill(sc.near[t * kEdrOutputCount + j].begin(),
+                          sc.near[t * kEdrOutputCount + j].end(), std::uint16_t(0));
+            }
             ValueSink sink{values, b};
             tallies[t] = runChunk(kernel, s.seed, t, b, e, sink);
             drawn.arrive_and_wait();
             pilots[t] = pilotFromChunk(tallies[0], pilotBins);
             const auto c = countsOf(t);
-            KeptSink ks{values, binCols, c.data(), pilots[t].data(), kernel.isa, b, false};
+            const auto c16 = nearOf(t);
+            KeptSink ks{values,       binCols, c16.data(), c.data(), pilots[t].data(),
+                        kernel.isa,   shift,   groups,     b,        false};
             alignas(64) double block[kEdrOutputCount][kEdrBlock];
             const std::size_t m = tallies[t].accepted;
             for (std::size_t i = 0; i < m; i += kEdrBlock) {
@@ -1593,7 +1791,9 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
             sc.workers, n, threads, s, done0, 1.0 - done0,
             [&](unsigned t, std::size_t chunk, std::size_t b, std::size_t e) {
                 const auto c = countsOf(t);
-                KeptSink ks{values, binCols, c.data(), pilots[t].data(), kernel.isa, b};
+                const auto c16 = nearOf(t);
+                KeptSink ks{values,     binCols, c16.data(), c.data(), pilots[t].data(),
+                            kernel.isa, shift,   groups,     b};
                 tallies[chunk] = runChunk(kernel, s.seed, chunk, b, e, ks);
                 ks.finish();
             },
@@ -1605,7 +1805,7 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
                 // cores' caches.
                 for (int j = 0; j < kEdrOutputCount; ++j)
                     edrRunningSums(kernel.isa, sc.counts[t * kEdrOutputCount + j].data(),
-                                   pilotBins);
+                                   groups);
             });
     }
     const std::array<Binning, kEdrOutputCount> pilot = pilots[0];
@@ -1616,7 +1816,7 @@ void keptRun(const Kernel& kernel, const EdrMonteCarloSettings& s, unsigned thre
         compact(tallies, col);
     startDistributions(result, kernel.own, range);
     if (!result.cancelled)
-        summariseKept(result, sc, pilot, s.bins, threads, kernel.isa);
+        summariseKept(result, sc, pilot, s.bins, threads, shift, kernel.isa);
     sc.kept = result.cancelled ? 0 : result.accepted;
 }
 
@@ -1676,6 +1876,10 @@ EdrMonteCarloResult EdrMonteCarlo::run(const EdrMonteCarloInput& in,
 {
     EdrMonteCarloResult result;
     const std::size_t n = checkedSamples(settings.samples);
+    if (settings.bins > kMaxReportedBins)
+        throw std::invalid_argument("Monte Carlo bins: " + std::to_string(settings.bins) +
+                                    " is more than the " + std::to_string(kMaxReportedBins) +
+                                    " a histogram has");
     result.samples = n;
     result.bestStatus = solveEdrChain(bestChainInput(in), result.bestChain);
     const Kernel kernel(in, result, settings.loop);

@@ -18,12 +18,12 @@ namespace {
 // The bin loop one sample at a time: the vectorised loops' remainder, and the whole loop
 // where there is no SSE2.
 void fineBinsScalar(const double* x, std::size_t begin, std::size_t n, double lo, double scale,
-                    double last, std::uint16_t* idx, std::uint32_t* counts)
+                    double last, unsigned shift, std::uint16_t* idx, std::uint16_t* counts)
 {
     for (std::size_t i = begin; i < n; ++i) {
         const std::size_t b = edrBinOf(x[i], lo, scale, last);
         idx[i] = static_cast<std::uint16_t>(b);
-        ++counts[b];
+        ++counts[b >> shift];
     }
 }
 
@@ -32,7 +32,7 @@ void fineBinsScalar(const double* x, std::size_t begin, std::size_t n, double lo
 // second operand (0) when f is NaN or both are zeros, minpd returns its first when it is
 // below `last`; cvttpd2dq truncates as the int64 conversion does on [0, 65535].
 void fineBinsSse2(const double* x, std::size_t n, double lo, double scale, double last,
-                  std::uint16_t* idx, std::uint32_t* counts)
+                  unsigned shift, std::uint16_t* idx, std::uint16_t* counts)
 {
     const __m128d vlo = _mm_set1_pd(lo), vscale = _mm_set1_pd(scale), vlast = _mm_set1_pd(last);
     const __m128d zero = _mm_setzero_pd();
@@ -45,16 +45,17 @@ void fineBinsSse2(const double* x, std::size_t n, double lo, double scale, doubl
         const auto b1 = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_srli_si128(b, 4)));
         idx[i] = static_cast<std::uint16_t>(b0);
         idx[i + 1] = static_cast<std::uint16_t>(b1);
-        ++counts[b0];
-        ++counts[b1];
+        ++counts[b0 >> shift];
+        ++counts[b1 >> shift];
     }
-    fineBinsScalar(x, i, n, lo, scale, last, idx, counts);
+    fineBinsScalar(x, i, n, lo, scale, last, shift, idx, counts);
 }
 
 // Eight samples a step, the bins packed to 16 bits and stored; then counted from the
 // stored bins (a load each, where extracting them from the register took two operations).
 [[gnu::target("avx2")]] void fineBinsAvx2(const double* x, std::size_t n, double lo, double scale,
-                                          double last, std::uint16_t* idx, std::uint32_t* counts)
+                                          double last, unsigned shift, std::uint16_t* idx,
+                                          std::uint16_t* counts)
 {
     const __m256d vlo = _mm256_set1_pd(lo), vscale = _mm256_set1_pd(scale);
     const __m256d vlast = _mm256_set1_pd(last), zero = _mm256_setzero_pd();
@@ -69,8 +70,8 @@ void fineBinsSse2(const double* x, std::size_t n, double lo, double scale, doubl
         _mm_storeu_si128(reinterpret_cast<__m128i*>(idx + i), b);
     }
     for (std::size_t k = 0; k < i; ++k)
-        ++counts[idx[k]];
-    fineBinsScalar(x, i, n, lo, scale, last, idx, counts);
+        ++counts[idx[k] >> shift];
+    fineBinsScalar(x, i, n, lo, scale, last, shift, idx, counts);
 }
 
 #endif
@@ -182,82 +183,117 @@ void runningSumsScalar(std::uint32_t* c, std::size_t begin, std::size_t n, std::
 }
 #endif
 
-// The flagged samples eight at a time, eight flags tested with one branch: a few in a
-// thousand samples are flagged, and a branch per sample cost three times as much.
-void flaggedScalar(const std::uint16_t* idx, std::size_t begin, std::size_t end,
-                   const std::uint8_t* flags, std::vector<std::uint32_t>& hits)
+// The candidates one sample at a time (edrScanCandidate): the vectorised loops' remainder,
+// and the whole scan without AVX2.
+std::size_t candidatesScalar(const std::uint16_t* idx, std::size_t begin, std::size_t from,
+                             std::size_t end, const EdrScanPlan& p, std::uint16_t* out)
 {
-    std::size_t i = begin;
-    for (; i + 8 <= end; i += 8) {
-        const unsigned any = flags[idx[i]] | flags[idx[i + 1]] | flags[idx[i + 2]] |
-                             flags[idx[i + 3]] | flags[idx[i + 4]] | flags[idx[i + 5]] |
-                             flags[idx[i + 6]] | flags[idx[i + 7]];
-        if (any)
-            for (std::size_t k = i; k < i + 8; ++k)
-                if (flags[idx[k]])
-                    hits.push_back(static_cast<std::uint32_t>(k));
+    std::size_t m = 0;
+    for (std::size_t i = from; i < end; ++i) {
+        out[m] = static_cast<std::uint16_t>(i - begin);
+        m += edrScanCandidate(p, idx[i]) ? 1 : 0;
     }
-    for (; i < end; ++i)
-        if (flags[idx[i]])
-            hits.push_back(static_cast<std::uint32_t>(i));
+    return m;
+}
+
+std::size_t everySample(std::size_t begin, std::size_t end, std::uint16_t* out)
+{
+    for (std::size_t i = begin; i < end; ++i)
+        out[i - begin] = static_cast<std::uint16_t>(i - begin);
+    return end - begin;
 }
 
 #if defined(TRAJECTA_EDR_X86)
-// Sixteen samples a step, their bins tested by the plan's fixed-point phase (three
-// operations on sixteen 16-bit lanes) and the extra bins, one branch for the sixteen (a
-// percent or so are candidates); only the candidates' flags are loaded. The scalar loop's
-// two loads a sample were a tenth of a run.
-[[gnu::target("avx2")]] void flaggedAvx2(const std::uint16_t* idx, std::size_t begin,
-                                         std::size_t end, const EdrScanPlan& p,
-                                         std::vector<std::uint32_t>& hits)
-{
-    const __m256i mulHigh = _mm256_set1_epi16(static_cast<short>(p.mulHigh));
-    const __m256i mulLow = _mm256_set1_epi16(static_cast<short>(p.mulLow));
-    const __m256i offset = _mm256_set1_epi16(static_cast<short>(p.offset));
-    const __m256i last = _mm256_set1_epi16(static_cast<short>(p.window - 1));
-    const __m256i e0 = _mm256_set1_epi16(static_cast<short>(p.extra[0]));
-    const __m256i e1 = _mm256_set1_epi16(static_cast<short>(p.extra[1]));
-    const __m256i e2 = _mm256_set1_epi16(static_cast<short>(p.extra[2]));
-    std::size_t i = begin;
-    for (; i + 16 <= end; i += 16) {
-        // 2 kB ahead: the bins come from memory (streamed there while sampling), and the
-        // prefetch made the scan a tenth faster.
-        _mm_prefetch(reinterpret_cast<const char*>(idx + i) + 2048, _MM_HINT_T0);
-        const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + i));
+// The plan's test on sixteen 16-bit bins: their groups' fixed-point phase (three
+// operations) and the extra groups, a lane of ones for each candidate.
+struct CandidateTest {
+    __m128i shift;
+    __m256i mulHigh, mulLow, offset, last, e[5];
+    [[gnu::target("avx2")]] explicit CandidateTest(const EdrScanPlan& p)
+        : shift(_mm_cvtsi32_si128(static_cast<int>(p.shift))),
+          mulHigh(_mm256_set1_epi16(static_cast<short>(p.mulHigh))),
+          mulLow(_mm256_set1_epi16(static_cast<short>(p.mulLow))),
+          offset(_mm256_set1_epi16(static_cast<short>(p.offset))),
+          last(_mm256_set1_epi16(static_cast<short>(p.window - 1)))
+    {
+        for (int q = 0; q < 5; ++q)
+            e[q] = _mm256_set1_epi16(static_cast<short>(p.extra[q]));
+    }
+    [[gnu::target("avx2")]] [[gnu::always_inline]] inline __m256i operator()(__m256i b) const
+    {
+        const __m256i g = _mm256_srl_epi16(b, shift);
         const __m256i phase = _mm256_add_epi16(
-            _mm256_add_epi16(_mm256_mullo_epi16(b, mulHigh), _mm256_mulhi_epu16(b, mulLow)),
+            _mm256_add_epi16(_mm256_mullo_epi16(g, mulHigh), _mm256_mulhi_epu16(g, mulLow)),
             offset);
         const __m256i near = _mm256_cmpeq_epi16(_mm256_min_epu16(phase, last), phase);
         const __m256i extra = _mm256_or_si256(
-            _mm256_or_si256(_mm256_cmpeq_epi16(b, e0), _mm256_cmpeq_epi16(b, e1)),
-            _mm256_cmpeq_epi16(b, e2));
-        unsigned m = static_cast<unsigned>(_mm256_movemask_epi8(_mm256_or_si256(near, extra)));
-        while (m) { // two bits a lane
-            const std::size_t k = i + static_cast<unsigned>(__builtin_ctz(m)) / 2;
-            if (p.flags[idx[k]])
-                hits.push_back(static_cast<std::uint32_t>(k));
-            m &= m - 1;
-            m &= m - 1;
+            _mm256_or_si256(_mm256_or_si256(_mm256_cmpeq_epi16(g, e[0]), _mm256_cmpeq_epi16(g, e[1])),
+                            _mm256_or_si256(_mm256_cmpeq_epi16(g, e[2]), _mm256_cmpeq_epi16(g, e[3]))),
+            _mm256_cmpeq_epi16(g, e[4]));
+        return _mm256_or_si256(near, extra);
+    }
+};
+
+// Sixteen samples a step, one branch for the sixteen. The bins come from memory (streamed
+// there while sampling): a prefetch 2 kB ahead made the scan a tenth faster.
+[[gnu::target("avx2")]] std::size_t candidatesAvx2(const std::uint16_t* idx, std::size_t begin,
+                                                   std::size_t end, const EdrScanPlan& p,
+                                                   std::uint16_t* out)
+{
+    const CandidateTest test(p);
+    std::size_t i = begin, m = 0;
+    for (; i + 16 <= end; i += 16) {
+        _mm_prefetch(reinterpret_cast<const char*>(idx + i) + 2048, _MM_HINT_T0);
+        const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + i));
+        unsigned bits = static_cast<unsigned>(_mm256_movemask_epi8(test(b)));
+        while (bits) { // two bits a lane
+            out[m++] = static_cast<std::uint16_t>(i - begin + static_cast<unsigned>(__builtin_ctz(bits)) / 2);
+            bits &= bits - 1;
+            bits &= bits - 1;
         }
     }
-    flaggedScalar(idx, i, end, p.flags, hits);
+    return m + candidatesScalar(idx, begin, i, end, p, out + m);
+}
+
+// The same without a branch: each sixteen samples' numbers compressed to their candidates
+// (vpcompressw on a 256-bit register; 512-bit ones slowed every run here) and stored whole,
+// the output advanced by their count. A few percent of the samples are candidates, in
+// most steps of sixteen: the AVX2 loop's branch was mispredicted there.
+[[gnu::target("avx512f,avx512vl,avx512bw,avx512vbmi2")]] std::size_t
+candidatesAvx512(const std::uint16_t* idx, std::size_t begin, std::size_t end,
+                 const EdrScanPlan& p, std::uint16_t* out)
+{
+    const CandidateTest test(p);
+    const __m256i step = _mm256_set1_epi16(16);
+    std::size_t i = begin, m = 0;
+    __m256i at = _mm256_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    for (; i + 16 <= end; i += 16) {
+        _mm_prefetch(reinterpret_cast<const char*>(idx + i) + 2048, _MM_HINT_T0);
+        const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + i));
+        const __mmask16 k = _mm256_movepi16_mask(test(b));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + m), _mm256_maskz_compress_epi16(k, at));
+        m += static_cast<unsigned>(__builtin_popcount(k));
+        at = _mm256_add_epi16(at, step);
+    }
+    return m + candidatesScalar(idx, begin, i, end, p, out + m);
 }
 #endif
 
 } // namespace
 
-void edrFlaggedSamples(EdrBlockIsa isa, const std::uint16_t* idx, std::size_t begin,
-                       std::size_t end, const EdrScanPlan& plan,
-                       std::vector<std::uint32_t>& hits)
+std::size_t edrCandidates(EdrBlockIsa isa, const std::uint16_t* idx, std::size_t begin,
+                          std::size_t end, const EdrScanPlan& plan, std::uint16_t* out)
 {
+    if (!plan.arithmetic)
+        return everySample(begin, end, out);
 #if defined(TRAJECTA_EDR_X86)
-    if (isa != EdrBlockIsa::Baseline && plan.arithmetic) {
-        flaggedAvx2(idx, begin, end, plan, hits);
-        return;
-    }
+    if (isa == EdrBlockIsa::Avx512)
+        return candidatesAvx512(idx, begin, end, plan, out);
+    if (isa == EdrBlockIsa::Avx2)
+        return candidatesAvx2(idx, begin, end, plan, out);
 #endif
     (void)isa;
-    flaggedScalar(idx, begin, end, plan.flags, hits);
+    return candidatesScalar(idx, begin, begin, end, plan, out);
 }
 
 void edrRunningSums(EdrBlockIsa isa, std::uint32_t* counts, std::size_t n)
@@ -272,37 +308,38 @@ void edrRunningSums(EdrBlockIsa isa, std::uint32_t* counts, std::size_t n)
     runningSumsScalar(counts, 0, n, 0);
 }
 
-EdrScanPlan edrScanPlan(double origin, double spacing, double margin)
+EdrScanPlan edrScanPlan(double origin, double spacing, double margin, unsigned shift)
 {
     EdrScanPlan p;
+    p.shift = shift;
     constexpr double k32 = 4294967296.0, k16 = 65536.0;
     const double inverse = 1.0 / spacing; // < 1
     const auto m = static_cast<std::uint32_t>(std::min(k32 - 1.0, std::round(inverse * k32)));
     p.mulHigh = static_cast<std::uint16_t>(m >> 16);
     p.mulLow = static_cast<std::uint16_t>(m & 0xffffu);
-    // The phase of bin 0 less the window's start, 1 - (1 + margin) / spacing.
-    double shift = -origin * inverse - (1.0 - (1.0 + margin) * inverse);
-    shift -= std::floor(shift);
-    const auto d = static_cast<std::uint32_t>(std::min(k32 - 1.0, shift * k32));
+    // The phase of group 0 less the window's start, 1 - (1 + margin) / spacing.
+    double start = -origin * inverse - (1.0 - (1.0 + margin) * inverse);
+    start -= std::floor(start);
+    const auto d = static_cast<std::uint32_t>(std::min(k32 - 1.0, start * k32));
     p.offset = static_cast<std::uint16_t>(d >> 16);
     // The window, wider by three units of 2^-16 for the roundings: the product's rounding
-    // (half a unit at most over 65535 bins), its low half's carry and the truncations.
+    // (half a unit at most over 65535 groups), its low half's carry and the truncations.
     p.window = static_cast<std::uint16_t>(
         std::min(k16 - 1.0, std::ceil((1.0 + 2.0 * margin) * inverse * k16) + 3.0));
     return p;
 }
 
 void edrFineBins(EdrBlockIsa isa, const double* x, std::size_t n, double lo, double scale,
-                 double last, std::uint16_t* idx, std::uint32_t* counts)
+                 double last, unsigned shift, std::uint16_t* idx, std::uint16_t* counts)
 {
 #if defined(TRAJECTA_EDR_X86)
     if (isa != EdrBlockIsa::Baseline)
-        fineBinsAvx2(x, n, lo, scale, last, idx, counts);
+        fineBinsAvx2(x, n, lo, scale, last, shift, idx, counts);
     else
-        fineBinsSse2(x, n, lo, scale, last, idx, counts);
+        fineBinsSse2(x, n, lo, scale, last, shift, idx, counts);
 #else
     (void)isa;
-    fineBinsScalar(x, 0, n, lo, scale, last, idx, counts);
+    fineBinsScalar(x, 0, n, lo, scale, last, shift, idx, counts);
 #endif
 }
 

@@ -29,51 +29,57 @@ namespace trajecta::core {
     return static_cast<std::size_t>(static_cast<std::int64_t>(clamped));
 }
 
-/// The fine histogram of x[0, n): idx[i] = edrBinOf(x[i], lo, scale, last) (last < 65536)
-/// and ++counts[idx[i]] (counts has last + 1 entries, zero-filled by the caller).
+/// The provisional bins of x[0, n) and their counts by group: idx[i] = edrBinOf(x[i], lo,
+/// scale, last) (last < 65536) and ++counts[idx[i] >> shift] (counts has (last >> shift) + 1
+/// entries; the caller keeps them below 2^16, zero-filled to begin with).
 void edrFineBins(EdrBlockIsa isa, const double* x, std::size_t n, double lo, double scale,
-                 double last, std::uint16_t* idx, std::uint32_t* counts);
+                 double last, unsigned shift, std::uint16_t* idx, std::uint16_t* counts);
 
 /// The running sums of counts[0, n) in place: counts[b] becomes the sum of counts[0 .. b]
 /// (the sums below 2^32).
 void edrRunningSums(EdrBlockIsa isa, std::uint32_t* counts, std::size_t n);
 
-/// Which fine bins the summary must read the samples of (flags[b] != 0), with a test a
-/// vectorised scan can apply to a bin without loading its flag. Most flagged bins straddle
-/// an edge of a reported bin, and those edges lie at fine-bin positions origin + k spacing:
-/// a bin b is a candidate when its phase (b - origin) / spacing, modulo 1, lies within a
-/// window around 0. In 16-bit fixed point (1 = 2^16): the phase less the window's start is
-/// (b mulHigh + ((b mulLow) >> 16) + offset) mod 2^16, with mulHigh 2^16 + mulLow =
-/// 2^32 / spacing, and b is a candidate when it is below `window`; or when b is one of
-/// `extra` (the percentiles' bins). The candidates' flags are then loaded. `arithmetic`
-/// says the test covers every flagged bin (the summary checks it by scanning the flagged
-/// bins themselves); without it the scan loads every sample's flag.
+/// Which samples the summary must look at one by one: those whose provisional bin lies in a
+/// group (bin >> shift) that the group counts cannot place in one reported bin, or that
+/// holds a percentile's rank. Most such groups hold an edge of a reported bin, and those
+/// edges lie at group positions origin + k spacing: a group g is a candidate when its phase
+/// (g - origin) / spacing, modulo 1, lies within a window around 0. In 16-bit fixed point
+/// (1 = 2^16): the phase less the window's start is (g mulHigh + ((g mulLow) >> 16) +
+/// offset) mod 2^16, with mulHigh 2^16 + mulLow = 2^32 / spacing, and g is a candidate when
+/// it is below `window`; or when g is one of `extra` (the percentiles' groups and the end
+/// groups). `arithmetic` says the test covers every group to look at (the summary checks it
+/// on those groups themselves); without it every sample is a candidate.
 struct EdrScanPlan {
-    const std::uint8_t* flags = nullptr;
+    unsigned shift = 0;
     std::uint16_t mulHigh = 0, mulLow = 0, offset = 0, window = 0;
-    std::uint16_t extra[3] = {0, 0, 0};
+    std::uint16_t extra[5] = {0, 0, 0, 0, 0};
     bool arithmetic = false;
 };
 
-/// The plan's test for bin b (its extra bins aside), as the vectorised scan computes it.
+/// The plan's test for provisional bin b, as the vectorised scan computes it (the
+/// `arithmetic` flag aside).
 [[gnu::always_inline]] inline bool edrScanCandidate(const EdrScanPlan& p, std::uint16_t b)
 {
-    const std::uint32_t x = b;
-    const auto phase = static_cast<std::uint16_t>(x * p.mulHigh + ((x * p.mulLow) >> 16) + p.offset);
-    return phase < p.window;
+    const std::uint32_t g = static_cast<std::uint32_t>(b) >> p.shift;
+    const auto phase = static_cast<std::uint16_t>(g * p.mulHigh + ((g * p.mulLow) >> 16) + p.offset);
+    bool extra = false;
+    for (std::uint16_t e : p.extra)
+        extra |= g == e;
+    return phase < p.window || extra;
 }
 
-/// The plan's fixed-point test for edges every `spacing` bins from bin `origin`, with
-/// `margin` bins on each side of an edge (spacing > 1 + 2 margin); `extra` and `flags` are
+/// The plan's fixed-point test for edges every `spacing` groups from group `origin`, with
+/// `margin` groups on each side of an edge (spacing > 1 + 2 margin); `shift` is set, `extra`
 /// left to the caller, and `arithmetic` false.
-EdrScanPlan edrScanPlan(double origin, double spacing, double margin);
+EdrScanPlan edrScanPlan(double origin, double spacing, double margin, unsigned shift);
 
-/// The samples i in [begin, end) whose bin idx[i] is flagged (plan.flags[idx[i]] != 0),
-/// appended to `hits` in order: with AVX2 through the plan's test where it is arithmetic,
-/// else by each sample's flag. The hits are the same with either.
-void edrFlaggedSamples(EdrBlockIsa isa, const std::uint16_t* idx, std::size_t begin,
-                       std::size_t end, const EdrScanPlan& plan,
-                       std::vector<std::uint32_t>& hits);
+/// The samples i in [begin, end) that pass the plan's test (every one without
+/// `arithmetic`), written to out in order as i - begin; returns how many. end - begin is at
+/// most 65536, and `out` has room for end - begin + 16 numbers. AVX-512 compresses each
+/// sixteen samples' candidates without a branch; the candidates are the same with every
+/// version.
+std::size_t edrCandidates(EdrBlockIsa isa, const std::uint16_t* idx, std::size_t begin,
+                          std::size_t end, const EdrScanPlan& plan, std::uint16_t* out);
 
 /// The extremes of x[0, kEdrBlock) folded into lo[0..4] and hi[0..4] for the five output
 /// columns v[j], as lo = min(lo, x) sample by sample would: the same values, and so the

@@ -915,14 +915,21 @@ void TestEdrCorrection::monteCarloKeptSummaryIsExact_data()
 {
     QTest::addColumn<int>("variant");
     QTest::addColumn<int>("bins");
-    QTest::newRow("published ranges") << 0 << 37;
-    QTest::newRow("heavy tail beyond chunk 0's widened range") << 1 << 37;
-    QTest::newRow("vehicle 2, cuts, corridor") << 2 << 37;
-    // Edges far apart (the scan's arithmetic test, the runs between the edges' bins) and
-    // too close for it (every bin checked, every flag loaded).
-    QTest::newRow("3 bins") << 0 << 3;
-    QTest::newRow("1 bin") << 1 << 1;
-    QTest::newRow("400 bins") << 0 << 400;
+    QTest::addColumn<int>("samples");
+    // 150001 samples: the provisional bins counted in groups of four.
+    QTest::newRow("published ranges") << 0 << 37 << 150001;
+    QTest::newRow("heavy tail beyond chunk 0's widened range") << 1 << 37 << 150001;
+    QTest::newRow("vehicle 2, cuts, corridor") << 2 << 37 << 150001;
+    // Edges far apart (the scan's arithmetic test, the runs between the edges' groups) and
+    // too close for it (every group checked, every sample a candidate; bins not grouped).
+    QTest::newRow("3 bins") << 0 << 3 << 150001;
+    QTest::newRow("1 bin") << 1 << 1 << 150001;
+    QTest::newRow("400 bins") << 0 << 400 << 150001;
+    // Groups of 32 bins, as for the benchmark; 16 and 4 with more reported bins.
+    QTest::newRow("10^6 samples") << 0 << 40 << 1000000;
+    QTest::newRow("10^6 samples, heavy tail") << 1 << 40 << 1000000;
+    QTest::newRow("10^6 samples, 100 bins") << 2 << 100 << 1000000;
+    QTest::newRow("10^6 samples, 400 bins") << 0 << 400 << 1000000;
 }
 
 void TestEdrCorrection::monteCarloKeptSummaryIsExact()
@@ -932,6 +939,7 @@ void TestEdrCorrection::monteCarloKeptSummaryIsExact()
     // (128 fine bins to a reported bin) and sorted for the order statistics.
     QFETCH(int, variant);
     QFETCH(int, bins);
+    QFETCH(int, samples);
     EdrMonteCarloInput in = publishedRanges({24.19, 5.09}, -90.0, {-7.80, -1.50});
     if (variant == 1) {
         in.vehicles[1].mass =
@@ -945,7 +953,7 @@ void TestEdrCorrection::monteCarloKeptSummaryIsExact()
         in.cuts.dw1 = std::pair{2.0, 50.0};
     }
     EdrMonteCarloSettings s;
-    s.samples = 150001;
+    s.samples = static_cast<std::size_t>(samples);
     s.seed = 11;
     s.threads = 2;
     s.bins = bins;
@@ -1129,11 +1137,17 @@ void TestEdrCorrection::monteCarloSummaryLoopsMatchScalar()
         if ((isa == EdrBlockIsa::Avx2 && !edrBlockAvx2Available()) ||
             (isa == EdrBlockIsa::Avx512 && !edrBlockAvx512Available()))
             continue;
-        std::vector<std::uint16_t> idx(x.size());
-        std::vector<std::uint32_t> counts(5120, 0);
-        edrFineBins(isa, x.data(), x.size(), lo, scale, last, idx.data(), counts.data());
-        QVERIFY(idx == want);
-        QVERIFY(counts == wantCounts);
+        // Counted by bin and by groups of eight bins.
+        for (unsigned shift : {0u, 3u}) {
+            std::vector<std::uint16_t> idx(x.size());
+            std::vector<std::uint16_t> counts((5119 >> shift) + 1, 0);
+            edrFineBins(isa, x.data(), x.size(), lo, scale, last, shift, idx.data(), counts.data());
+            QVERIFY(idx == want);
+            std::vector<std::uint16_t> byGroup(counts.size(), 0);
+            for (std::size_t b = 0; b < wantCounts.size(); ++b)
+                byGroup[b >> shift] = static_cast<std::uint16_t>(byGroup[b >> shift] + wantCounts[b]);
+            QVERIFY(counts == byGroup);
+        }
         // Extremes of a block as the sequential min and max: NaN never taken.
         double v[5][kEdrBlock];
         for (int j = 0; j < 5; ++j)
@@ -1206,63 +1220,53 @@ void TestEdrCorrection::monteCarloSummaryLoopsMatchScalar()
             QVERIFY2(c == want, qPrintable(QString("n = %1").arg(n)));
         }
     }
-    // The scan for flagged samples: the AVX2 loop's fixed-point test (edges every 37.5 bins
-    // from bin 11.25, two bins' margin, three extra bins) against a plain loop, on flags set
-    // near edges and at the extra bins, over lengths that leave remainders; and with the test off, every flag loaded. The test must pass the
-    // bins within the margin of an edge and few others.
-    EdrScanPlan plan = edrScanPlan(11.25, 37.5, 2.0);
-    plan.extra[0] = 77;
-    plan.extra[1] = 4000;
-    plan.extra[2] = 4000;
-    const auto phase = [](std::size_t b) {
-        const double t = (static_cast<double>(b) - 11.25) / 37.5;
-        return t - std::floor(t);
-    };
-    std::vector<std::uint8_t> flags(5120, 0);
-    for (std::size_t b = 0; b < 5120; ++b) {
-        const double f = phase(b);
-        const bool nearEdge = f <= 1.99 / 37.5 || f >= 1.0 - 2.99 / 37.5;
-        if ((nearEdge && b % 3 != 1) || b == 77 || b == 4000)
-            flags[b] = b == 4000 ? 6 : 1;
-    }
-    QVERIFY(flags[11] && flags[48] && !flags[30]);
-    if (edrBlockAvx2Available()) {
-        // Every bin flagged: the hits are the candidates, about 5 bins in 37.5.
-        std::vector<std::uint8_t> all(5120, 1);
-        std::vector<std::uint16_t> bins(5120);
-        for (std::size_t b = 0; b < bins.size(); ++b)
-            bins[b] = static_cast<std::uint16_t>(b);
-        EdrScanPlan p = plan;
-        p.flags = all.data();
-        p.arithmetic = true;
-        std::vector<std::uint32_t> candidates;
-        edrFlaggedSamples(EdrBlockIsa::Avx2, bins.data(), 0, bins.size(), p, candidates);
-        QVERIFY2(candidates.size() > 5120 * 5 / 38 && candidates.size() < 5120 * 7 / 38,
-                 std::to_string(candidates.size()).c_str());
-        std::vector<std::uint32_t> scalar; // the same test one bin at a time
-        for (std::uint16_t b : bins)
-            if (edrScanCandidate(plan, b) || b == 77 || b == 4000)
-                scalar.push_back(b);
-        QVERIFY(candidates == scalar);
-    }
-    for (std::size_t begin : {std::size_t(0), std::size_t(5)}) {
-        std::vector<std::uint32_t> want;
-        for (std::size_t i = begin; i < idxAll.size(); ++i)
-            if (flags[idxAll[i]])
-                want.push_back(static_cast<std::uint32_t>(i));
-        QVERIFY(want.size() > 20);
-        for (EdrBlockIsa isa : {EdrBlockIsa::Baseline, EdrBlockIsa::Avx2})
-            for (bool arithmetic : {false, true}) {
-                if (isa == EdrBlockIsa::Avx2 && !edrBlockAvx2Available())
-                    continue;
-                plan.flags = flags.data();
-                plan.arithmetic = arithmetic;
-                std::vector<std::uint32_t> hits{99}; // appended to
-                edrFlaggedSamples(isa, idxAll.data(), begin, idxAll.size(), plan, hits);
-                QCOMPARE(hits.front(), 99u);
-                hits.erase(hits.begin());
-                QVERIFY(hits == want);
+    // The scan for candidates: the vectorised loops' fixed-point test on the bins' groups
+    // (edges every 37.5 groups from group 11.25, two groups' margin, extra groups) against
+    // edrScanCandidate one bin at a time, over lengths that leave remainders; with the test
+    // off, every sample. The test must pass every group within the margin of an edge, and
+    // few others.
+    for (unsigned shift : {0u, 3u}) {
+        EdrScanPlan plan = edrScanPlan(11.25, 37.5, 2.0, shift);
+        const std::uint16_t extra[5] = {77, 400, 400, 3, 600};
+        std::copy(std::begin(extra), std::end(extra), plan.extra);
+        const std::size_t groups = (5119 >> shift) + 1;
+        std::size_t passed = 0;
+        for (std::size_t g = 0; g < groups; ++g) {
+            const double t = (static_cast<double>(g) - 11.25) / 37.5, f = t - std::floor(t);
+            const bool nearEdge = f <= 2.0 / 37.5 || f >= 1.0 - 3.0 / 37.5;
+            const bool candidate = edrScanCandidate(plan, static_cast<std::uint16_t>(g << shift));
+            const bool isExtra = std::find(std::begin(extra), std::end(extra), g) != std::end(extra);
+            QVERIFY2(!(nearEdge || isExtra) || candidate,
+                     qPrintable(QString("group %1, shift %2").arg(g).arg(shift)));
+            passed += candidate && !isExtra ? 1 : 0;
+        }
+        QVERIFY2(passed > groups * 5 / 38 && passed < groups * 7 / 38,
+                 qPrintable(QString("%1 of %2 groups").arg(passed).arg(groups)));
+        for (std::size_t begin : {std::size_t(0), std::size_t(5)}) {
+            std::vector<std::uint32_t> want, all;
+            for (std::size_t i = begin; i < idxAll.size(); ++i) {
+                if (edrScanCandidate(plan, idxAll[i]))
+                    want.push_back(static_cast<std::uint32_t>(i));
+                all.push_back(static_cast<std::uint32_t>(i));
             }
+            QVERIFY(want.size() > 20 && want.size() < all.size() / 2);
+            for (EdrBlockIsa isa : {EdrBlockIsa::Baseline, EdrBlockIsa::Avx2, EdrBlockIsa::Avx512})
+                for (bool arithmetic : {false, true}) {
+                    if ((isa == EdrBlockIsa::Avx2 && !edrBlockAvx2Available()) ||
+                        (isa == EdrBlockIsa::Avx512 && !edrBlockAvx512Available()))
+                        continue;
+                    plan.arithmetic = arithmetic;
+                    std::vector<std::uint16_t> out(idxAll.size() + 16, 0xdead);
+                    const std::size_t m =
+                        edrCandidates(isa, idxAll.data(), begin, idxAll.size(), plan, out.data());
+                    std::vector<std::uint32_t> got;
+                    for (std::size_t c = 0; c < m; ++c)
+                        got.push_back(static_cast<std::uint32_t>(begin + out[c]));
+                    QVERIFY2(got == (arithmetic ? want : all),
+                             qPrintable(QString("isa %1, arithmetic %2, shift %3")
+                                            .arg(int(isa)).arg(arithmetic).arg(shift)));
+                }
+        }
     }
 }
 
