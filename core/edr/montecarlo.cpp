@@ -1199,13 +1199,8 @@ struct KeptSink {
 #if defined(__SSE2__)
         _mm_sfence();
 #endif
-        for (int j = 0; j < kEdrOutputCount; ++j) {
-            std::uint16_t* __restrict c16 = near[j];
-            std::uint32_t* __restrict c32 = counts[j];
-            for (std::size_t g = 0; g < groups; ++g)
-                c32[g] += c16[g];
-            std::fill(c16, c16 + groups, std::uint16_t(0));
-        }
+        for (int j = 0; j < kEdrOutputCount; ++j)
+            edrAddCounts(isa, near[j], counts[j], groups);
     }
 };
 

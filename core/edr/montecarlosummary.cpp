@@ -151,6 +151,47 @@ void blockExtremesBaseline(const double (&v)[5][kEdrBlock], double* lo, double* 
 }
 #endif
 
+void addCountsScalar(std::uint16_t* near, std::uint32_t* counts, std::size_t begin, std::size_t n)
+{
+    for (std::size_t g = begin; g < n; ++g) {
+        counts[g] += near[g];
+        near[g] = 0;
+    }
+}
+
+#if defined(TRAJECTA_EDR_X86)
+void addCountsSse2(std::uint16_t* near, std::uint32_t* counts, std::size_t n)
+{
+    const __m128i zero = _mm_setzero_si128();
+    std::size_t g = 0;
+    for (; g + 8 <= n; g += 8) {
+        const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(near + g));
+        auto* lo = reinterpret_cast<__m128i*>(counts + g);
+        auto* hi = reinterpret_cast<__m128i*>(counts + g + 4);
+        _mm_storeu_si128(lo, _mm_add_epi32(_mm_loadu_si128(lo), _mm_unpacklo_epi16(c, zero)));
+        _mm_storeu_si128(hi, _mm_add_epi32(_mm_loadu_si128(hi), _mm_unpackhi_epi16(c, zero)));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(near + g), zero);
+    }
+    addCountsScalar(near, counts, g, n);
+}
+
+[[gnu::target("avx2")]] void addCountsAvx2(std::uint16_t* near, std::uint32_t* counts, std::size_t n)
+{
+    std::size_t g = 0;
+    for (; g + 16 <= n; g += 16) {
+        const __m256i c = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(near + g));
+        auto* lo = reinterpret_cast<__m256i*>(counts + g);
+        auto* hi = reinterpret_cast<__m256i*>(counts + g + 8);
+        _mm256_storeu_si256(lo, _mm256_add_epi32(_mm256_loadu_si256(lo),
+                                                 _mm256_cvtepu16_epi32(_mm256_castsi256_si128(c))));
+        _mm256_storeu_si256(hi, _mm256_add_epi32(_mm256_loadu_si256(hi),
+                                                 _mm256_cvtepu16_epi32(_mm256_extracti128_si256(c, 1))));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(near + g), _mm256_setzero_si256());
+    }
+    addCountsScalar(near, counts, g, n);
+}
+#endif
+
 void runningSumsScalar(std::uint32_t* c, std::size_t begin, std::size_t n, std::uint32_t run)
 {
     for (std::size_t b = begin; b < n; ++b)
@@ -294,6 +335,19 @@ std::size_t edrCandidates(EdrBlockIsa isa, const std::uint16_t* idx, std::size_t
 #endif
     (void)isa;
     return candidatesScalar(idx, begin, begin, end, plan, out);
+}
+
+void edrAddCounts(EdrBlockIsa isa, std::uint16_t* near, std::uint32_t* counts, std::size_t n)
+{
+#if defined(TRAJECTA_EDR_X86)
+    if (isa != EdrBlockIsa::Baseline)
+        addCountsAvx2(near, counts, n);
+    else
+        addCountsSse2(near, counts, n);
+#else
+    (void)isa;
+    addCountsScalar(near, counts, 0, n);
+#endif
 }
 
 void edrRunningSums(EdrBlockIsa isa, std::uint32_t* counts, std::size_t n)

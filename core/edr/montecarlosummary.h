@@ -35,6 +35,10 @@ namespace trajecta::core {
 void edrFineBins(EdrBlockIsa isa, const double* x, std::size_t n, double lo, double scale,
                  double last, unsigned shift, std::uint16_t* idx, std::uint16_t* counts);
 
+/// counts[0, n) += near[0, n), and near zeroed: a chunk's 16-bit counts added to a
+/// thread's 32-bit ones (vectorised; the plain loop was not).
+void edrAddCounts(EdrBlockIsa isa, std::uint16_t* near, std::uint32_t* counts, std::size_t n);
+
 /// The running sums of counts[0, n) in place: counts[b] becomes the sum of counts[0 .. b]
 /// (the sums below 2^32).
 void edrRunningSums(EdrBlockIsa isa, std::uint32_t* counts, std::size_t n);

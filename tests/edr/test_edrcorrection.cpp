@@ -1207,6 +1207,20 @@ void TestEdrCorrection::monteCarloSummaryLoopsMatchScalar()
                 QVERIFY(std::abs(b[3][i] - std::atan2(b[1][i], b[0][i])) < 1e-15);
             }
         }
+        // A chunk's 16-bit counts added to the 32-bit ones and zeroed, at every remainder of
+        // the vectorised steps, with counts near both types' limits.
+        for (std::size_t n : {0, 1, 7, 8, 9, 15, 16, 17, 31, 33, 4096, 4101}) {
+            std::vector<std::uint16_t> near(n);
+            std::vector<std::uint32_t> c(n), want(n);
+            for (std::size_t b = 0; b < n; ++b) {
+                near[b] = static_cast<std::uint16_t>(b % 3 == 0 ? 65535 : rng.uniform() * 900.0);
+                c[b] = static_cast<std::uint32_t>(b % 5 == 0 ? 4294901760u : rng.uniform() * 1e6);
+                want[b] = c[b] + near[b];
+            }
+            edrAddCounts(isa, near.data(), c.data(), n);
+            QVERIFY2(c == want && std::all_of(near.begin(), near.end(), [](auto v) { return v == 0; }),
+                     qPrintable(QString("n = %1").arg(n)));
+        }
         // Running sums in place, over lengths that leave every remainder of the eight-bin
         // step, on counts up to 2^24 (the sums stay below 2^32).
         for (std::size_t n : {0, 1, 7, 8, 9, 15, 16, 17, 63, 5120, 5123}) {
