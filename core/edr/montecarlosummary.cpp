@@ -51,26 +51,34 @@ void fineBinsSse2(const double* x, std::size_t n, double lo, double scale, doubl
     fineBinsScalar(x, i, n, lo, scale, last, shift, idx, counts);
 }
 
-// Eight samples a step, the bins packed to 16 bits and stored; then counted from the
-// stored bins (a load each, where extracting them from the register took two operations).
+// Eight samples a step, the bins packed to 16 bits and stored, and their groups (shifted
+// in the register) into a buffer of a block; then counted from the buffer, a load and an
+// increment a sample (a variable shift there took three operations: one core's run 6 %
+// faster). The block loop's calls have at most one block.
 [[gnu::target("avx2")]] void fineBinsAvx2(const double* x, std::size_t n, double lo, double scale,
                                           double last, unsigned shift, std::uint16_t* idx,
                                           std::uint16_t* counts)
 {
     const __m256d vlo = _mm256_set1_pd(lo), vscale = _mm256_set1_pd(scale);
     const __m256d vlast = _mm256_set1_pd(last), zero = _mm256_setzero_pd();
+    const __m128i count = _mm_cvtsi32_si128(static_cast<int>(shift));
+    alignas(16) std::uint16_t group[kEdrBlock];
     std::size_t i = 0;
-    for (; i + 8 <= n; i += 8) {
-        __m256d f0 = _mm256_mul_pd(_mm256_sub_pd(_mm256_loadu_pd(x + i), vlo), vscale);
-        __m256d f1 = _mm256_mul_pd(_mm256_sub_pd(_mm256_loadu_pd(x + i + 4), vlo), vscale);
-        f0 = _mm256_min_pd(_mm256_max_pd(f0, zero), vlast);
-        f1 = _mm256_min_pd(_mm256_max_pd(f1, zero), vlast);
-        const __m128i b =
-            _mm_packus_epi32(_mm256_cvttpd_epi32(f0), _mm256_cvttpd_epi32(f1)); // 0..65535
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(idx + i), b);
+    while (i + 8 <= n) {
+        const std::size_t from = i;
+        for (; i + 8 <= n && i - from < kEdrBlock; i += 8) {
+            __m256d f0 = _mm256_mul_pd(_mm256_sub_pd(_mm256_loadu_pd(x + i), vlo), vscale);
+            __m256d f1 = _mm256_mul_pd(_mm256_sub_pd(_mm256_loadu_pd(x + i + 4), vlo), vscale);
+            f0 = _mm256_min_pd(_mm256_max_pd(f0, zero), vlast);
+            f1 = _mm256_min_pd(_mm256_max_pd(f1, zero), vlast);
+            const __m128i b =
+                _mm_packus_epi32(_mm256_cvttpd_epi32(f0), _mm256_cvttpd_epi32(f1)); // 0..65535
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(idx + i), b);
+            _mm_store_si128(reinterpret_cast<__m128i*>(group + (i - from)), _mm_srl_epi16(b, count));
+        }
+        for (std::size_t k = 0; k < i - from; ++k)
+            ++counts[group[k]];
     }
-    for (std::size_t k = 0; k < i; ++k)
-        ++counts[idx[k] >> shift];
     fineBinsScalar(x, i, n, lo, scale, last, shift, idx, counts);
 }
 
