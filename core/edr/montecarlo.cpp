@@ -1222,7 +1222,7 @@ struct DerivedOutputs {
 // What the summary's scan finds for one output on one thread (summariseKept).
 struct ScanFound {
     std::vector<std::uint64_t> counts;     // reported bins
-    std::vector<std::uint64_t> turns;      // the same four times, and kStraddles and kIgnore
+    std::vector<std::uint64_t> turns;      // the same four times, and straddles and ignore
     std::vector<std::uint32_t> hits;       // the samples of straddling bins
     std::vector<std::uint32_t> ranked;     // the samples of the ranks' groups
     std::vector<std::uint32_t> rankedBin;  // and their bins, + (1 + their rank set) << 16
@@ -1255,10 +1255,10 @@ namespace {
 // cannot go to one reported bin, and its samples are placed by their bins; bit 1 + s when
 // it holds a percentile's rank and its samples go to rank set s.
 constexpr std::uint8_t kMixed = 1;
-// What the scan does with a candidate, by its provisional bin (a code of 16 bits): the
-// reported bin it counts in (bits 0 to 13), or kStraddles (binned by value) or kIgnore (its
-// group's count is placed already), past the last reported bin; in bits 14 and 15, 1 + the
-// rank set it goes to, if any.
+// What the scan does with a candidate, by its provisional bin (a code of 16 bits): in bits
+// 0 to 13 the reported bin it counts in, or the first number past them, `straddles` (binned
+// by value), or the next, `ignore` (its group's count is placed already); in bits 14 and
+// 15, 1 + the rank set it goes to, if any.
 constexpr int kMaxReportedBins = 10000; // the case format's limit (edr/rules.cpp)
 constexpr unsigned kRankShift = 14;
 // Samples a step of the scan: their candidates' numbers fit the first-level cache.
@@ -1378,8 +1378,8 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
     // extremes) are checked one by one; each run of groups between them maps to one reported
     // bin (the binning is monotonic and no edge lies within), which its first and last
     // groups' bounds confirm, and adds its count there. A run that is not confirmed is
-    // checked group by group. A mixed group's bins get their targets: their reported bin,
-    // or kStraddles when their bounds hold an edge.
+    // checked group by group. A mixed group's bins get their codes: their reported bin, or
+    // `straddles` when their own bounds hold an edge.
     for (int j = 0; j < kEdrOutputCount; ++j) {
         const RunningSums prefix(sc.counts, threads, j);
         const auto count = [&prefix](std::size_t g) { return prefix[g + 1] - prefix[g]; };
