@@ -102,9 +102,12 @@ template <bool YawVaries, bool ThetaVaries, bool Own0>
     const double w = std::abs(torque), wO = m * std::abs(tau), wOScale = mO * k2O;
     const double dw1 = own0 ? w : wO, dw1Scale = own0 ? k2 : wOScale;
     const double dw2 = own0 ? wO : w, dw2Scale = own0 ? wOScale : k2;
-    const bool cut = !within(k.cutDv1, k.dv1Lo * dv1Scale, k.dv1Hi * dv1Scale, dv1) |
-                     !within(k.cutDw1, k.dw1Lo * dw1Scale, k.dw1Hi * dw1Scale, dw1) |
-                     !within(k.cutDw2, k.dw2Lo * dw2Scale, k.dw2Hi * dw2Scale, dw2);
+    // Each test named first: `|` on calls' results is a clang warning (it evaluates both
+    // sides, as meant here, for the vectoriser).
+    const bool inDv1 = within(k.cutDv1, k.dv1Lo * dv1Scale, k.dv1Hi * dv1Scale, dv1);
+    const bool inDw1 = within(k.cutDw1, k.dw1Lo * dw1Scale, k.dw1Hi * dw1Scale, dw1);
+    const bool inDw2 = within(k.cutDw2, k.dw2Lo * dw2Scale, k.dw2Hi * dw2Scale, dw2);
+    const bool cut = !inDv1 | !inDw1 | !inDw2;
     bool farPdof;
     const double pdof = k.pdofOrigin + atanPoly(k.bestUx * dvy - k.bestUy * dvx,
                                                 k.bestUx * dvx + k.bestUy * dvy, farPdof);
