@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace trajecta::render {
 
@@ -190,11 +191,17 @@ void ChartFigure::setLegendEntries(std::vector<LegendEntry> entries)
     m_customLegend = true;
 }
 
-std::vector<ChartFigure::LegendEntry> ChartFigure::shownEntries() const
+void ChartFigure::setCompactLegendEntries(std::vector<LegendEntry> entries)
+{
+    m_compactLegend = std::move(entries);
+}
+
+std::vector<ChartFigure::LegendEntry>
+ChartFigure::shownEntries(const std::vector<LegendEntry>& custom) const
 {
     std::vector<LegendEntry> out;
     if (m_customLegend) {
-        for (const LegendEntry& e : m_legend)
+        for (const LegendEntry& e : custom)
             if (hasPoints(e.series))
                 out.push_back(e);
     } else {
@@ -235,38 +242,44 @@ void ChartFigure::layoutLegend()
     const QFontMetricsF fm(st.font(st.smallPt, unitsPerPoint()));
     const double rowHeight = fm.height() * 1.3, pad = pt(kPadPt), margin = pt(3);
     const double room = size().width() - 2 * margin - 2 * pad;
-    const std::vector<LegendEntry> entries = shownEntries();
-    std::vector<double> widths;
-    for (const LegendEntry& e : entries)
-        widths.push_back(pt(kSamplePt + kGapPt) + fm.horizontalAdvance(e.label));
-    std::vector<QPointF> cells; // (x, row) from the strip's inner left edge
-    double inner = 0.0;         // the widest row
-    if (m_legendColumns && !widths.empty()) {
-        const double cell = *std::max_element(widths.begin(), widths.end()) + pt(kSpacingPt);
-        const int n = static_cast<int>(widths.size());
-        const int columns = std::clamp(static_cast<int>((room + pt(kSpacingPt)) / cell), 1, n);
-        for (int k = 0; k < n; ++k)
-            cells.emplace_back((k % columns) * cell, k / columns);
-        inner = columns * cell - pt(kSpacingPt);
-    } else {
-        cells = flowRows(widths, room, pt(kSpacingPt));
-        for (size_t k = 0; k < cells.size(); ++k)
-            inner = std::max(inner, cells[k].x() + widths[k]);
-    }
-    const int rows = cells.empty() ? 0 : static_cast<int>(cells.back().y()) + 1;
-    const double height = rows > 0 ? rows * rowHeight + 2 * pad : 0.0;
-    const double width = std::min(size().width() - 2 * margin, inner + 2 * pad);
-    const double left = m_legendColumns ? (size().width() - width) / 2.0 : margin;
-    const double top = size().height() - margin - height;
-    m_legendRect = rows > 0 ? QRectF(left, top, width, height) : QRectF();
-    m_legendLayout.clear();
-    for (size_t k = 0; k < entries.size(); ++k)
-        m_legendLayout.push_back(
-            {entries[k], QRectF(left + pad + cells[k].x(), top + pad + cells[k].y() * rowHeight,
-                                widths[k], rowHeight)});
+    // The strip for `entries`: their boxes, and its rectangle.
+    const auto place = [&](const std::vector<LegendEntry>& entries) {
+        std::vector<double> widths;
+        for (const LegendEntry& e : entries)
+            widths.push_back(pt(kSamplePt + kGapPt) + fm.horizontalAdvance(e.label));
+        std::vector<QPointF> cells; // (x, row) from the strip's inner left edge
+        double inner = 0.0;         // the widest row
+        if (m_legendColumns && !widths.empty()) {
+            const double cell = *std::max_element(widths.begin(), widths.end()) + pt(kSpacingPt);
+            const int n = static_cast<int>(widths.size());
+            const int columns = std::clamp(static_cast<int>((room + pt(kSpacingPt)) / cell), 1, n);
+            for (int k = 0; k < n; ++k)
+                cells.emplace_back((k % columns) * cell, k / columns);
+            inner = columns * cell - pt(kSpacingPt);
+        } else {
+            cells = flowRows(widths, room, pt(kSpacingPt));
+            for (size_t k = 0; k < cells.size(); ++k)
+                inner = std::max(inner, cells[k].x() + widths[k]);
+        }
+        const int rows = cells.empty() ? 0 : static_cast<int>(cells.back().y()) + 1;
+        const double height = rows > 0 ? rows * rowHeight + 2 * pad : 0.0;
+        const double width = std::min(size().width() - 2 * margin, inner + 2 * pad);
+        const double left = m_legendColumns ? (size().width() - width) / 2.0 : margin;
+        const double top = size().height() - margin - height;
+        std::vector<std::pair<LegendEntry, QRectF>> layout;
+        for (size_t k = 0; k < entries.size(); ++k)
+            layout.push_back({entries[k], QRectF(left + pad + cells[k].x(),
+                                                 top + pad + cells[k].y() * rowHeight,
+                                                 widths[k], rowHeight)});
+        return std::pair{rows > 0 ? QRectF(left, top, width, height) : QRectF(), layout};
+    };
+    std::tie(m_legendRect, m_legendLayout) = place(shownEntries(m_legend));
+    if (!m_compactLegend.empty() && m_legendRect.height() > size().height() / 3.0)
+        std::tie(m_legendRect, m_legendLayout) = place(shownEntries(m_compactLegend));
     // The chart keeps the strip free: the x axis and its title end above it.
     const int m = int(pt(3));
-    const QMargins margins(m, m, m, m + (rows > 0 ? int(std::ceil(height + pt(2))) : 0));
+    const double height = m_legendRect.height();
+    const QMargins margins(m, m, m, m + (height > 0.0 ? int(std::ceil(height + pt(2))) : 0));
     if (m_chart->margins() != margins)
         m_chart->setMargins(margins);
 }

@@ -79,6 +79,10 @@ protected:
     };
     /// The legend's entries, in order. Without a call, every named series is an entry.
     void setLegendEntries(std::vector<LegendEntry> entries);
+    /// Fewer, longer entries (pairs of marks drawn alike, one entry each), shown instead
+    /// when the entries of setLegendEntries would take more than a third of the figure's
+    /// height: at 1366 x 768 a histogram's six rows had left its bars a thin strip.
+    void setCompactLegendEntries(std::vector<LegendEntry> entries);
     /// Entries in equal columns, centred (a histogram's marks and their values), rather than
     /// flowed into rows from the left.
     void setLegendInColumns(bool columns) { m_legendColumns = columns; }
@@ -110,7 +114,7 @@ private:
     void layoutLegend();
     void fitAxisTitles();
     void drawLegend(QPainter* p) const;
-    std::vector<LegendEntry> shownEntries() const;
+    std::vector<LegendEntry> shownEntries(const std::vector<LegendEntry>& custom) const;
 
     QGraphicsScene m_scene;
     QChart* m_chart;
@@ -120,7 +124,7 @@ private:
     std::vector<std::pair<QValueAxis*, QString>> m_axisTitles;
     bool m_customLegend = false;
     bool m_legendColumns = false;
-    std::vector<LegendEntry> m_legend;
+    std::vector<LegendEntry> m_legend, m_compactLegend;
     QRectF m_legendRect;
     std::vector<std::pair<LegendEntry, QRectF>> m_legendLayout; ///< shown entries and boxes
 };

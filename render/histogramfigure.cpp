@@ -109,20 +109,53 @@ HistogramFigure::HistogramFigure(const FigureStyle& style)
 
 HistogramFigure::~HistogramFigure() = default;
 
+QString HistogramFigure::valueText(double si) const
+{
+    return numberText(toDisplay(si, m_data.dimension, units(), m_data.speedStyle), 2);
+}
+
 std::vector<ChartFigure::LegendEntry> HistogramFigure::keyEntries() const
 {
     // Row by row in pairs (best and p50, p05 and p95, min and max) when two columns fit;
     // the values without their unit, which the axis title gives.
     const char* const order[] = {"best", "p50", "p05", "p95", "min", "max"};
-    const core::UnitSystem u = units();
-    auto number = [&](double si) {
-        return numberText(toDisplay(si, m_data.dimension, u, m_data.speedStyle), 2);
-    };
+    const auto number = [this](double si) { return valueText(si); };
     std::vector<LegendEntry> out;
     for (const char* name : order)
         for (const Marker& m : m_markers)
             if (qstrcmp(m.name, name) == 0 && m.series->count() > 0)
                 out.push_back({m.series, tr("%1 %2").arg(tr(m.name), number(m_data.*(m.value)))});
+    if (m_true->count() > 0 && m_data.trueValue)
+        out.push_back({m_true, tr("true %1").arg(number(*m_data.trueValue))});
+    return out;
+}
+
+std::vector<ChartFigure::LegendEntry> HistogramFigure::compactKeyEntries() const
+{
+    // "p05 / p95 1.24 / 2.00": the pair's names and values, each translated and formatted
+    // as in keyEntries; a pair is shown when both of its marks are.
+    const std::pair<const char*, const char*> order[] = {
+        {"best", nullptr}, {"p50", nullptr}, {"p05", "p95"}, {"min", "max"}};
+    const auto number = [this](double si) { return valueText(si); };
+    const auto marker = [&](const char* name) -> const Marker* {
+        for (const Marker& m : m_markers)
+            if (qstrcmp(m.name, name) == 0 && m.series->count() > 0)
+                return &m;
+        return nullptr;
+    };
+    std::vector<LegendEntry> out;
+    for (const auto& [first, second] : order) {
+        const Marker* a = marker(first);
+        const Marker* b = second ? marker(second) : nullptr;
+        if (!a || (second && !b))
+            continue;
+        const QString one = tr("%1 %2").arg(tr(a->name), number(m_data.*(a->value)));
+        out.push_back({a->series, b ? QStringLiteral("%1 / %2 %3 / %4")
+                                          .arg(tr(a->name), tr(b->name),
+                                               number(m_data.*(a->value)),
+                                               number(m_data.*(b->value)))
+                                    : one});
+    }
     if (m_true->count() > 0 && m_data.trueValue)
         out.push_back({m_true, tr("true %1").arg(number(*m_data.trueValue))});
     return out;
@@ -183,6 +216,7 @@ void HistogramFigure::setData(const HistogramFigureData& data, core::UnitSystem 
     setStableRange(m_y, 0.0, top);
     // The key under the chart; its size follows the values.
     setLegendEntries(keyEntries());
+    setCompactLegendEntries(compactKeyEntries());
     updateLegend();
     invalidate();
 }

@@ -125,6 +125,7 @@ private slots:
     void impossibleCaseShowsWhy();
     void sceneLabelsAvoidEachOtherAndTheEdges();
     void chartLegendsLieUnderTheirPlots();
+    void histogramKeyFitsASmallFigure();
     void longAxisTitlesBreakOntoTwoLines();
 };
 
@@ -496,6 +497,35 @@ void TestFigures::chartLegendsLieUnderTheirPlots()
     const double narrow = throwPlot.legendRect().height();
     paintFigure(throwPlot, QSize(1400, 900));
     QVERIFY(throwPlot.legendRect().height() < narrow);
+}
+
+void TestFigures::histogramKeyFitsASmallFigure()
+{
+    // At 1366 x 768 the EDR Monte Carlo panel's histograms are about 190 x 175 pixels, and
+    // in German the six marks' key went one a row ("Bestwert 1,62"), which had left the
+    // bars a thin strip (the English labels do so at 160 pixels). There p05 and p95, and
+    // min and max, share an entry (drawn alike): four rows, at most 40 % of the height (six
+    // took 51 %, leaving the plot 16 %), the plot a quarter of it at least; a larger figure
+    // keeps the six entries.
+    render::HistogramFigure histogram;
+    histogram.setData(testing::s8Histogram(), core::UnitSystem::Imperial);
+    QImage full = paintFigure(histogram, QSize(480, 300));
+    QCOMPARE(histogram.legendTexts().size(), 6);
+    const QImage small = paintFigure(histogram, QSize(160, 175));
+    const QStringList key = histogram.legendTexts();
+    const QString what = key.join(QStringLiteral(" | ")) +
+                         QStringLiteral("; legend height %1, plot height %2")
+                             .arg(histogram.legendRect().height())
+                             .arg(histogram.plotArea().height());
+    QCOMPARE(key.size(), 4);
+    QVERIFY2(key[0].startsWith(QStringLiteral("best ")) && key[1].startsWith(QStringLiteral("p50 ")),
+             qPrintable(what));
+    QVERIFY2(key[2].startsWith(QStringLiteral("p05 / p95 ")), qPrintable(what));
+    QVERIFY2(key[3].startsWith(QStringLiteral("min / max ")), qPrintable(what));
+    QVERIFY2(histogram.legendRect().height() <= 0.4 * 175.0, qPrintable(what));
+    QVERIFY2(histogram.plotArea().height() >= 0.25 * 175.0, qPrintable(what));
+    QVERIFY(testing::imageStats(small).colours > 10);
+    (void)full;
 }
 
 void TestFigures::longAxisTitlesBreakOntoTwoLines()
