@@ -73,10 +73,11 @@ struct EdrBlockOutputs {
 }
 
 /// Which version of the block loop runs: SSE2, AVX2, or AVX2 with the chain compiled for
-/// AVX-512 (F, VL, DQ, BW, VBMI2) on 256-bit registers, which has 32 of them where AVX2 has 16 (the
+/// AVX-512 (F, VL, DQ) on 256-bit registers, which has 32 of them where AVX2 has 16 (the
 /// chain's spills to the stack went down; its time by a sixth on the project's machine),
-/// and the summary's scan compressing its candidates (montecarlosummary.h). Every other
-/// loop of Avx512 is Avx2's. The same bits with each.
+/// and the summary's scan compressing its candidates where the processor also has
+/// AVX-512 BW and VBMI2 (montecarlosummary.h). Every other loop of Avx512 is Avx2's. The
+/// same bits with each.
 enum class EdrBlockIsa { Baseline, Avx2, Avx512 };
 
 /// True when this processor runs the AVX2 version.

@@ -336,8 +336,13 @@ std::size_t edrCandidates(EdrBlockIsa isa, const std::uint16_t* idx, std::size_t
     if (!plan.arithmetic)
         return everySample(begin, end, out);
 #if defined(TRAJECTA_EDR_X86)
-    if (isa == EdrBlockIsa::Avx512)
+    // The compression needs AVX-512 BW and VBMI2, which the chain's Avx512 does not.
+    static const bool compress =
+        __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vbmi2");
+    if (isa == EdrBlockIsa::Avx512 && compress)
         return candidatesAvx512(idx, begin, end, plan, out);
+    if (isa == EdrBlockIsa::Avx512)
+        return candidatesAvx2(idx, begin, end, plan, out);
     if (isa == EdrBlockIsa::Avx2)
         return candidatesAvx2(idx, begin, end, plan, out);
 #endif
