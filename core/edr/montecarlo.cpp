@@ -1242,8 +1242,8 @@ struct EdrMonteCarlo::Scratch {
     std::vector<std::uint8_t> roles;                // [output * groups + group]
     std::vector<std::uint16_t> codes;               // [output * bins + bin], candidates'
     std::vector<std::uint16_t> candidates;          // [thread][kScanBatch + 16]
-    // [thread * outputs + output]: kept so that each run reuses the memory (freed, it was
-    // given back to the system and faulted in again, a tenth of a run in clearing pages)
+    // [thread * outputs + output]: kept so that each run reuses the memory (in one build,
+    // freed each run, it was faulted in again: a tenth of a run in clearing pages)
     std::vector<ScanFound> found;
     std::size_t kept = 0;                           // accepted samples of the last run
     double bestUx = 1.0, bestUy = 0.0, pdofOrigin = 0.0;
