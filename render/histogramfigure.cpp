@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace trajecta::render {
 
@@ -114,50 +115,37 @@ QString HistogramFigure::valueText(double si) const
     return numberText(toDisplay(si, m_data.dimension, units(), m_data.speedStyle), 2);
 }
 
-std::vector<ChartFigure::LegendEntry> HistogramFigure::keyEntries() const
+std::vector<ChartFigure::LegendEntry> HistogramFigure::keyEntries(bool paired) const
 {
     // Row by row in pairs (best and p50, p05 and p95, min and max) when two columns fit;
-    // the values without their unit, which the axis title gives.
-    const char* const order[] = {"best", "p50", "p05", "p95", "min", "max"};
-    const auto number = [this](double si) { return valueText(si); };
-    std::vector<LegendEntry> out;
-    for (const char* name : order)
-        for (const Marker& m : m_markers)
-            if (qstrcmp(m.name, name) == 0 && m.series->count() > 0)
-                out.push_back({m.series, tr("%1 %2").arg(tr(m.name), number(m_data.*(m.value)))});
-    if (m_true->count() > 0 && m_data.trueValue)
-        out.push_back({m_true, tr("true %1").arg(number(*m_data.trueValue))});
-    return out;
-}
-
-std::vector<ChartFigure::LegendEntry> HistogramFigure::compactKeyEntries() const
-{
-    // "p05 / p95 1.24 / 2.00": the pair's names and values, each translated and formatted
-    // as in keyEntries; a pair is shown when both of its marks are.
-    const std::pair<const char*, const char*> order[] = {
+    // the values without their unit, which the axis title gives. Paired, p05 and p95, and
+    // min and max, share an entry each ("p05 / p95 1.24 / 2.00", drawn alike); a pair is
+    // shown when both of its marks are.
+    const std::pair<const char*, const char*> single[] = {
+        {"best", nullptr}, {"p50", nullptr}, {"p05", nullptr},
+        {"p95", nullptr},  {"min", nullptr}, {"max", nullptr}};
+    const std::pair<const char*, const char*> pairs[] = {
         {"best", nullptr}, {"p50", nullptr}, {"p05", "p95"}, {"min", "max"}};
-    const auto number = [this](double si) { return valueText(si); };
     const auto marker = [&](const char* name) -> const Marker* {
         for (const Marker& m : m_markers)
             if (qstrcmp(m.name, name) == 0 && m.series->count() > 0)
                 return &m;
         return nullptr;
     };
+    const auto value = [&](const Marker* m) { return valueText(m_data.*(m->value)); };
     std::vector<LegendEntry> out;
-    for (const auto& [first, second] : order) {
+    using Order = std::span<const std::pair<const char*, const char*>>;
+    for (const auto& [first, second] : paired ? Order(pairs) : Order(single)) {
         const Marker* a = marker(first);
         const Marker* b = second ? marker(second) : nullptr;
         if (!a || (second && !b))
             continue;
-        const QString one = tr("%1 %2").arg(tr(a->name), number(m_data.*(a->value)));
         out.push_back({a->series, b ? QStringLiteral("%1 / %2 %3 / %4")
-                                          .arg(tr(a->name), tr(b->name),
-                                               number(m_data.*(a->value)),
-                                               number(m_data.*(b->value)))
-                                    : one});
+                                          .arg(tr(a->name), tr(b->name), value(a), value(b))
+                                    : tr("%1 %2").arg(tr(a->name), value(a))});
     }
     if (m_true->count() > 0 && m_data.trueValue)
-        out.push_back({m_true, tr("true %1").arg(number(*m_data.trueValue))});
+        out.push_back({m_true, tr("true %1").arg(valueText(*m_data.trueValue))});
     return out;
 }
 
@@ -215,8 +203,8 @@ void HistogramFigure::setData(const HistogramFigureData& data, core::UnitSystem 
     setStableRange(m_x, x(lo - pad), x(hi + pad));
     setStableRange(m_y, 0.0, top);
     // The key under the chart; its size follows the values.
-    setLegendEntries(keyEntries());
-    setCompactLegendEntries(compactKeyEntries());
+    setLegendEntries(keyEntries(false));
+    setCompactLegendEntries(keyEntries(true));
     updateLegend();
     invalidate();
 }

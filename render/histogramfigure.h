@@ -70,9 +70,8 @@ private:
     /// The key's entries for the current data: the marks' values without their unit.
     /// A mark's value in the key: display units, two decimals, without the unit.
     QString valueText(double si) const;
-    std::vector<LegendEntry> keyEntries() const;
-    /// The same with p05 and p95, and min and max, one entry each (drawn alike).
-    std::vector<LegendEntry> compactKeyEntries() const;
+    /// The key's entries; `paired`: p05 and p95, and min and max, one entry each.
+    std::vector<LegendEntry> keyEntries(bool paired) const;
 
     struct Marker {
         QLineSeries* series;

@@ -1514,9 +1514,20 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
     std::vector<ScanFound>& found = sc.found;
     const DerivedOutputs derived{sc.values[0].get(), sc.values[1].get(), sc.bestUx, sc.bestUy,
                                  sc.pdofOrigin};
-    const auto valueOf = [&](int j, std::size_t k) {
+    // Output j's values of samples k, in order, to use(v): each load misses the cache, so
+    // the lines are asked for `ahead` samples before (dv_cg's two columns for a derived
+    // output).
+    const auto forValues = [&](int j, const std::vector<std::uint32_t>& k, std::size_t ahead,
+                               const auto& use) {
         const double* x = kKeptColumnOf[j] >= 0 ? sc.values[kKeptColumnOf[j]].get() : nullptr;
-        return x ? x[k] : derived(j, k);
+        for (std::size_t h = 0; h < k.size(); ++h) {
+            if (h + ahead < k.size()) {
+                __builtin_prefetch((x ? x : sc.values[0].get()) + k[h + ahead]);
+                if (!x)
+                    __builtin_prefetch(sc.values[1].get() + k[h + ahead]);
+            }
+            use(x ? x[k[h]] : derived(j, k[h]));
+        }
     };
     sc.workers.run(parts, [&](unsigned t) {
         const std::size_t begin = n * t / parts, end = n * (t + 1) / parts;
@@ -1566,25 +1577,14 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
             for (std::size_t r = 0; r < 4; ++r)
                 for (std::size_t b = 0; b < coarse; ++b)
                     f.counts[b] += turns[r * stride + b];
-            // The straddling samples' values, whose loads miss the cache: their lines asked
-            // for 16 hits ahead.
-            const double* x = kKeptColumnOf[j] >= 0 ? sc.values[kKeptColumnOf[j]].get() : nullptr;
-            const double* ahead = x ? x : sc.values[0].get();
-            const std::vector<std::uint32_t>& hits = f.hits;
-            for (std::size_t h = 0; h < hits.size(); ++h) {
-                if (h + 16 < hits.size()) {
-                    __builtin_prefetch(ahead + hits[h + 16]);
-                    if (!x)
-                        __builtin_prefetch(sc.values[1].get() + hits[h + 16]);
-                }
-                ++f.counts[coarseOf[j](valueOf(j, hits[h]))];
-            }
+            // The straddling samples binned by value.
+            forValues(j, f.hits, 16, [&](double v) { ++f.counts[coarseOf[j](v)]; });
         }
     });
     // The order statistics: each rank's bin within its group, from the kept samples' bins
     // (one pass, without a branch: which set a sample is in was a branch mispredicted a
-    // third of the time), then the values of that bin's samples, their lines asked for 8
-    // ahead (each a miss). The outputs split between the threads.
+    // third of the time), then the values of that bin's samples. The outputs split between
+    // the threads.
     const auto orderStatistics = [&](int j) {
         EdrDistribution& d = result.outputs[j];
         const RunningSums prefix(sc.counts, threads, j);
@@ -1622,19 +1622,11 @@ void summariseKept(EdrMonteCarloResult& result, EdrMonteCarlo::Scratch& sc,
                     if (f.rankedBin[r] == want[q])
                         samples[q].push_back(f.ranked[r]);
         }
-        const double* x = kKeptColumnOf[j] >= 0 ? sc.values[kKeptColumnOf[j]].get() : nullptr;
         double* targets[3] = {&d.p05, &d.p50, &d.p95};
         for (int q = 0; q < 3; ++q) {
-            const std::vector<std::uint32_t>& k = samples[q];
-            std::vector<double> v(k.size());
-            for (std::size_t h = 0; h < k.size(); ++h) {
-                if (h + 8 < k.size()) {
-                    __builtin_prefetch((x ? x : sc.values[0].get()) + k[h + 8]);
-                    if (!x)
-                        __builtin_prefetch(sc.values[1].get() + k[h + 8]);
-                }
-                v[h] = valueOf(j, k[h]);
-            }
+            std::vector<double> v;
+            v.reserve(samples[q].size());
+            forValues(j, samples[q], 8, [&v](double x) { v.push_back(x); });
             std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(within[q]), v.end());
             *targets[q] = v[within[q]];
         }
